@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(smcpc VERSION 0.1.0 LANGUAGES CXX)
+
+# Build options. Every knob is documented in README.md ("Build options").
+option(SMCPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMCPC_WERROR "Treat compiler warnings as errors" ON)
+option(SMCPC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SMCPC_BUILD_BENCHMARKS "Build the Google Benchmark binaries (not run by ctest)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+
+# Warnings apply to our targets only (through this interface library), never
+# to the dependencies' headers.
+add_library(smcpc_warnings INTERFACE)
+target_compile_options(smcpc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                -Wnon-virtual-dtor -Wold-style-cast)
+if(SMCPC_WERROR)
+  target_compile_options(smcpc_warnings INTERFACE -Werror)
+endif()
+
+if(SMCPC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(lib/control)
+add_subdirectory(lib/config)
+add_subdirectory(lib/runtime)
+add_subdirectory(lib/transport/inprocess)
+add_subdirectory(services/smcpc)
+
+if(SMCPC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
