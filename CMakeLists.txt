@@ -31,6 +31,12 @@ target_compile_options(smcpc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(SMCPC_WERROR)
   target_compile_options(smcpc_warnings INTERFACE -Werror)
 endif()
+# GCC 12 raises false -Wrestrict / -Wmaybe-uninitialized inside libstdc++'s
+# std::string at -O2/-O3 (GCC bugs 105329, 105651); they point into system
+# headers, not at our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(smcpc_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
+endif()
 
 if(SMCPC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -1,0 +1,50 @@
+#pragma once
+// Reading the document into a Scenario: shapes, types and per-value ranges.
+// What only the whole scenario can tell (names resolving, delays adding up) is
+// validate.hpp's job, with the positions recorded here.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "reader.hpp"
+#include "smcpc/config/scenario.hpp"
+
+namespace smcpc::config::detail {
+
+/// A name that refers to another entity, and where it was written.
+struct NameRef {
+  std::string name;
+  SourceMark mark;
+};
+
+struct AgentMarks {
+  SourceMark name;
+  std::vector<NameRef> neighbors;
+  bool actuator_delay_ok = false;  ///< read without error (the delay checks need it)
+};
+
+struct CloudMarks {
+  SourceMark name;
+  SourceMark intra_delay;
+  bool intra_delay_ok = false;
+  std::vector<NameRef> agents;
+};
+
+struct LinkMarks {
+  std::vector<NameRef> clouds;  ///< the entries that were names
+  SourceMark delay;
+  bool delay_ok = false;
+};
+
+/// A Scenario with, parallel to its lists, where its cross-references sit.
+struct ParsedScenario {
+  Scenario scenario;
+  std::vector<AgentMarks> agents;
+  std::vector<CloudMarks> clouds;
+  std::vector<LinkMarks> links;
+};
+
+ParsedScenario parse_scenario(Reader& reader, const Cursor& root, const std::string& default_name);
+
+}  // namespace smcpc::config::detail

@@ -1,0 +1,30 @@
+#pragma once
+// The actuator side of one agent: commands pass through the actuator delay
+// line; at step k the input is the element for step k of the newest command
+// released, held at its last element beyond the sequence (eq. 26), and zero
+// before any command has arrived (u(k) = 0 for k < a_i).
+
+#include <optional>
+
+#include "smcpc/runtime/bus.hpp"
+#include "smcpc/runtime/delay_line.hpp"
+
+namespace smcpc::runtime {
+
+class ActuatorComponent {
+ public:
+  ActuatorComponent(AgentId agent, Bus& bus);
+  ActuatorComponent(const ActuatorComponent&) = delete;
+  ActuatorComponent& operator=(const ActuatorComponent&) = delete;
+
+  /// Publishes the actuation for step k.
+  void step(Step k);
+
+ private:
+  AgentId agent_;
+  Bus& bus_;
+  DelayLine<CommandSample> line_;
+  std::optional<CommandSample> latest_;
+};
+
+}  // namespace smcpc::runtime

@@ -1,0 +1,48 @@
+#pragma once
+// From a validated scenario to what each agent's controller and plant need:
+// the controller specification (model, observer gain, gains, horizons, the
+// delays it compensates, neighbour weights and references), the real link
+// delays, and the true plant.
+
+#include <string>
+#include <vector>
+
+#include "smcpc/config/scenario.hpp"
+#include "smcpc/control/controller.hpp"
+#include "smcpc/control/network_loop.hpp"
+
+namespace smcpc::runtime {
+
+struct NeighborLinkPlan {
+  int agent = 0;             ///< neighbour index j
+  int delay = 0;             ///< c_ij [steps]
+  bool same_cloud = false;   ///< c_ij came from d (intra-cloud) rather than n
+};
+
+struct AgentPlan {
+  int index = 0;
+  std::string name;
+  int a = 0;  ///< real actuator delay [steps]
+  int s = 0;  ///< real sensor delay [steps]
+  std::vector<NeighborLinkPlan> neighbors;
+  control::ControllerSpec controller;
+  control::AbsModel plant;
+  control::Vector3 initial;  ///< x, y, phi at rest before t = 0
+};
+
+/// cbar_i = abar_i - a_i + c_i (eq. 26), raised where needed so that every
+/// agent that reads i's prediction finds all the rows it looks up, and never
+/// below zero. Uses the delays the controllers compensate.
+int prediction_extension(const config::Scenario& scenario, int agent);
+
+/// One plan per agent, in scenario order. Throws std::invalid_argument if the
+/// scenario is inconsistent (it is validated on load, so this is a bug guard).
+std::vector<AgentPlan> plan_agents(const config::Scenario& scenario);
+
+/// The plans as the closed-loop analysis wants them.
+std::vector<control::LoopAgent> loop_agents(const std::vector<AgentPlan>& plans);
+
+/// An order in which controllers can compute a step (zero-delay sources first).
+std::vector<int> controller_order(const std::vector<AgentPlan>& plans);
+
+}  // namespace smcpc::runtime

@@ -1,0 +1,9 @@
+# The `smcpc` command-line interface.
+add_executable(smcpc
+  cli_args.cpp
+  explain.cpp
+  load_scenario.cpp
+  main.cpp
+  simulate.cpp)
+target_link_libraries(smcpc PRIVATE smcpc_runtime smcpc_transport_inprocess smcpc_config
+                                    spdlog::spdlog smcpc_warnings)

@@ -1,0 +1,50 @@
+#include "cli_args.hpp"
+
+#include <algorithm>
+
+namespace smcpc::cli {
+
+Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& allowed) {
+  Args a;
+  auto takes = [&](const std::string& flag) {
+    return std::find(allowed.begin(), allowed.end(), flag) != allowed.end();
+  };
+  for (int i = first; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    const auto eq = arg.find('=');
+    const bool inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (inline_value) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    auto next_value = [&]() -> std::string {
+      if (inline_value) return value;
+      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      a.help = true;
+    } else if (arg.rfind("--", 0) == 0 && !takes(arg)) {
+      throw UsageError{"unknown option '" + arg + "'"};
+    } else if (arg == "--set") {
+      a.overrides.push_back(next_value());
+    } else if (arg == "--out") {
+      a.out = next_value();
+    } else if (arg == "--allow-unstable") {
+      a.allow_unstable = true;
+    } else if (arg == "--json") {
+      a.json = true;
+    } else if (arg == "--matrices") {
+      a.matrices = true;
+    } else if (a.config.empty()) {
+      a.config = arg;
+    } else {
+      throw UsageError{"unexpected argument '" + arg + "' (the scenario file is '" + a.config + "')"};
+    }
+  }
+  if (!a.help && a.config.empty()) throw UsageError{"missing the scenario file CONFIG"};
+  return a;
+}
+
+}  // namespace smcpc::cli

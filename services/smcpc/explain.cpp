@@ -1,0 +1,230 @@
+// smcpc explain: what a control engineer checks before running a scenario.
+
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "load_scenario.hpp"
+#include "smcpc/control/network_loop.hpp"
+#include "smcpc/runtime/agent_plan.hpp"
+#include "smcpc/runtime/json_writer.hpp"
+
+namespace smcpc::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: smcpc explain CONFIG [--set key=value]... [--json] [--matrices]\n";
+constexpr const char* kAxes[] = {"x", "y", "phi"};
+
+// Everything explain reports about one agent, computed once for both formats.
+struct AgentReport {
+  const runtime::AgentPlan* plan = nullptr;
+  std::string cloud;
+  Eigen::VectorXcd observer_poles;
+  double one_minus_qT[3];
+  double band_needed[3];  // eq. 47 outside the band needs zeta >= eps T / (2 - qT)
+};
+
+struct NeighborSource {
+  std::string kind;  // "d" or "n"
+  std::string via;   // cloud or link
+};
+
+NeighborSource neighbor_source(const config::Scenario& sc, int i, int j) {
+  const int ci = sc.cloud_of(i), cj = sc.cloud_of(j);
+  if (ci == cj) return {"d", sc.clouds[static_cast<size_t>(ci)].name};
+  return {"n", sc.clouds[static_cast<size_t>(ci)].name + "<->" + sc.clouds[static_cast<size_t>(cj)].name};
+}
+
+void write_matrix(runtime::JsonWriter& w, const Eigen::MatrixXd& m) {
+  w.begin_array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    w.begin_array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) w.value(m(r, c));
+    w.end_array();
+  }
+  w.end_array();
+}
+
+void print_matrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) {
+  Eigen::IOFormat fmt(6, 0, " ", "\n", "      [", "]");
+  out << "    " << name << " (" << m.rows() << "x" << m.cols() << "):\n" << m.format(fmt) << "\n";
+}
+
+template <typename F>
+void for_each_matrix(const control::AgentController& ctrl, F&& f) {
+  const auto& p = ctrl.predictor();
+  f("E_Y", p.E_Y), f("F_Y", p.F_Y), f("G_Y", p.G_Y), f("H_Y", p.H_Y);
+  f("E_S", p.E_S), f("F_S", p.F_S), f("G_S", p.G_S), f("H_S", p.H_S);
+  f("E_V", p.E_V), f("F_V", p.F_V), f("G_V", p.G_V), f("H_V", p.H_V);
+  f("M", ctrl.M()), f("Gamma_inv", ctrl.gamma_inverse());
+}
+
+void write_json(std::ostream& out, const config::Scenario& sc, const std::vector<AgentReport>& reports,
+                const control::LoopSpectrum& spec, bool matrices) {
+  runtime::JsonWriter w(out);
+  w.begin_object().field("scenario", sc.name).field("sample_time", sc.timing.sample_time);
+  w.field("steps", static_cast<long long>(sc.timing.steps()));
+  w.key("agents").begin_array();
+  for (const auto& r : reports) {
+    const auto& p = *r.plan;
+    const auto& sh = p.controller.shape;
+    w.begin_object().field("name", p.name).field("cloud", r.cloud);
+    w.key("delays").begin_object().field("s", p.s).field("a", p.a).field("tau", p.a + p.s);
+    w.field("cbar", sh.cbar).field("compensated_a", sh.a).field("compensated_s", sh.s);
+    w.key("c").begin_array();
+    for (const auto& n : p.neighbors) {
+      const auto src = neighbor_source(sc, p.index, n.agent);
+      w.begin_object().field("neighbor", sc.agents[static_cast<size_t>(n.agent)].name);
+      w.field("delay", n.delay).field("from", src.kind).field("via", src.via).end_object();
+    }
+    w.end_array().end_object();
+    w.key("horizon").begin_object().field("Nu", sh.Nu).field("Ny", sh.Ny).end_object();
+    w.key("zeta").begin_object();
+    for (int a = 0; a < 3; ++a) w.field(kAxes[a], p.controller.gains.zeta[a]);
+    w.end_object();
+    w.key("observer").begin_object().key("L");
+    write_matrix(w, p.controller.L);
+    w.key("poles").begin_array();
+    for (Eigen::Index k = 0; k < r.observer_poles.size(); ++k) {
+      w.begin_object().field("re", r.observer_poles[k].real()).field("im", r.observer_poles[k].imag());
+      w.end_object();
+    }
+    w.end_array().end_object();
+    w.key("reaching_law").begin_object();
+    for (int a = 0; a < 3; ++a) {
+      w.key(kAxes[a]).begin_object().field("one_minus_qT", r.one_minus_qT[a]);
+      w.field("zeta_min_eq47", r.band_needed[a]);
+      w.field("holds", r.one_minus_qT[a] > 0 && p.controller.gains.zeta[a] >= r.band_needed[a]);
+      w.end_object();
+    }
+    w.end_object();
+    if (matrices) {
+      w.key("matrices").begin_object();
+      const control::AgentController ctrl(p.controller);
+      for_each_matrix(ctrl, [&](const char* name, const Eigen::MatrixXd& m) {
+        w.key(name);
+        write_matrix(w, m);
+      });
+      w.end_object();
+    }
+    w.end_object();
+  }
+  w.end_array();
+  w.key("stability").begin_object().field("stable", spec.stable());
+  w.field("state_dimension", spec.state_dimension);
+  w.key("spectral_radius").begin_object();
+  for (size_t a = 0; a < 3; ++a) {
+    w.field(kAxes[a], std::max(spec.inside_band[a], spec.outside_band[a]));
+  }
+  w.end_object();
+  w.key("inside_band").begin_object();
+  for (size_t a = 0; a < 3; ++a) w.field(kAxes[a], spec.inside_band[a]);
+  w.end_object();
+  w.key("outside_band").begin_object();
+  for (size_t a = 0; a < 3; ++a) w.field(kAxes[a], spec.outside_band[a]);
+  w.end_object();
+  w.end_object();
+  w.end_object();
+}
+
+void write_text(std::ostream& out, const config::Scenario& sc, const std::vector<AgentReport>& reports,
+                const control::LoopSpectrum& spec, bool matrices) {
+  char line[256];
+  std::snprintf(line, sizeof line, "scenario %s: T = %g s, %lld steps, %zu agents on %zu clouds\n",
+                sc.name.c_str(), sc.timing.sample_time, static_cast<long long>(sc.timing.steps()),
+                sc.agents.size(), sc.clouds.size());
+  out << line;
+  for (const auto& r : reports) {
+    const auto& p = *r.plan;
+    const auto& sh = p.controller.shape;
+    const auto& g = p.controller.gains;
+    out << "\nagent " << p.name << " on " << r.cloud << "\n";
+    std::snprintf(line, sizeof line,
+                  "  delays [steps]: s = %d, a = %d, tau = %d, cbar = %d%s\n", p.s, p.a, p.a + p.s,
+                  sh.cbar, sh.tau() == p.a + p.s ? "" : " (prediction off: compensates none)");
+    out << line;
+    for (const auto& n : p.neighbors) {
+      const auto src = neighbor_source(sc, p.index, n.agent);
+      out << "    c(" << p.name << "," << sc.agents[static_cast<size_t>(n.agent)].name
+          << ") = " << n.delay << " from " << src.kind << " (" << src.via << ")\n";
+    }
+    std::snprintf(line, sizeof line, "  horizons: N_u = %d, N_y = %d\n", sh.Nu, sh.Ny);
+    out << line;
+    std::snprintf(line, sizeof line, "  zeta: x %.6g, y %.6g, phi %.6g\n", g.zeta[0], g.zeta[1], g.zeta[2]);
+    out << line;
+    out << "  observer L:\n" << p.controller.L.format(Eigen::IOFormat(6, 0, " ", "\n", "    [", "]")) << "\n";
+    out << "  eigenvalues of A - L C:";
+    for (Eigen::Index k = 0; k < r.observer_poles.size(); ++k) {
+      std::snprintf(line, sizeof line, " %.6g%+.6gi", r.observer_poles[k].real(), r.observer_poles[k].imag());
+      out << line;
+    }
+    out << "\n  reaching law (eq. 45):\n";
+    for (int a = 0; a < 3; ++a) {
+      const bool ok = r.one_minus_qT[a] > 0 && g.zeta[a] >= r.band_needed[a];
+      std::snprintf(line, sizeof line,
+                    "    %-3s 1 - qT = %.6g > 0; eq. 47 outside the band needs zeta >= eps T/(2 - qT) "
+                    "= %.6g: %s\n",
+                    kAxes[a], r.one_minus_qT[a], r.band_needed[a], ok ? "holds" : "FAILS");
+      out << line;
+    }
+    if (matrices) {
+      const control::AgentController ctrl(p.controller);
+      for_each_matrix(ctrl, [&](const char* name, const Eigen::MatrixXd& m) { print_matrix(out, name, m); });
+    }
+  }
+  out << "\nstability of the networked closed loop (" << spec.state_dimension << " states):\n";
+  for (size_t a = 0; a < 3; ++a) {
+    std::snprintf(line, sizeof line, "  %-3s spectral radius %.6f inside the band, %.6f outside\n",
+                  kAxes[a], spec.inside_band[a], spec.outside_band[a]);
+    out << line;
+  }
+  out << (spec.stable() ? "verdict: stable\n" : "verdict: UNSTABLE (simulate refuses it without --allow-unstable)\n");
+}
+
+}  // namespace
+
+int run_explain(int argc, char** argv) {
+  Args args;
+  try {
+    args = parse_args(argc, argv, 2, {"--set", "--json", "--matrices"});
+  } catch (const UsageError& e) {
+    std::cerr << "smcpc explain: " << e.message << "\n" << kUsage;
+    return 2;
+  }
+  if (args.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const auto scenario = load_or_report(args);
+  if (!scenario) return 2;
+  const auto plans = runtime::plan_agents(*scenario);
+  std::vector<AgentReport> reports;
+  const double T = scenario->timing.sample_time;
+  for (const auto& p : plans) {
+    AgentReport r;
+    r.plan = &p;
+    r.cloud = scenario->clouds[static_cast<size_t>(scenario->cloud_of(p.index))].name;
+    const control::Matrix6 closed = p.controller.model.A - p.controller.L * p.controller.model.C;
+    r.observer_poles = Eigen::EigenSolver<control::Matrix6>(closed, false).eigenvalues();
+    for (int a = 0; a < 3; ++a) {
+      const double q = p.controller.gains.q[a];
+      r.one_minus_qT[a] = 1.0 - q * T;
+      r.band_needed[a] = p.controller.gains.eps[a] * T / (2.0 - q * T);
+    }
+    reports.push_back(r);
+  }
+  const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
+  if (args.json) {
+    write_json(std::cout, *scenario, reports, spectrum, args.matrices);
+  } else {
+    write_text(std::cout, *scenario, reports, spectrum, args.matrices);
+  }
+  return 0;
+}
+
+}  // namespace smcpc::cli

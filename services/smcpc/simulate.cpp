@@ -1,0 +1,104 @@
+// smcpc simulate: the whole scenario in one process over the in-process bus.
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "load_scenario.hpp"
+#include "smcpc/control/network_loop.hpp"
+#include "smcpc/runtime/lockstep_simulation.hpp"
+#include "smcpc/runtime/metrics.hpp"
+#include "smcpc/transport/inprocess_bus.hpp"
+
+namespace smcpc::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: smcpc simulate CONFIG --out DIR [--set key=value]... [--allow-unstable]\n";
+
+}  // namespace
+
+int run_simulate(int argc, char** argv) {
+  Args args;
+  try {
+    args = parse_args(argc, argv, 2, {"--set", "--out", "--allow-unstable"});
+    if (!args.help && !args.out) throw UsageError{"missing --out DIR"};
+  } catch (const UsageError& e) {
+    std::cerr << "smcpc simulate: " << e.message << "\n" << kUsage;
+    return 2;
+  }
+  if (args.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const auto scenario = load_or_report(args);
+  if (!scenario) return 2;
+  auto log = spdlog::default_logger()->clone("simulate");
+
+  const auto plans = runtime::plan_agents(*scenario);
+  const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
+  const char* axes[] = {"x", "y", "phi"};
+  for (size_t a = 0; a < 3; ++a) {
+    log->info("stability axis='{}' spectral_radius_inside_band={:.6f} outside_band={:.6f}",
+              axes[a], spectrum.inside_band[a], spectrum.outside_band[a]);
+  }
+  if (!spectrum.stable()) {
+    if (!args.allow_unstable) {
+      std::cerr << "smcpc simulate: refusing an unstable configuration: the closed loop's "
+                   "spectral radius is >= 1 on some axis (see the lines above, or run "
+                   "'smcpc explain "
+                << args.config << "'); pass --allow-unstable to run it anyway\n";
+      return 1;
+    }
+    log->warn("running an unstable configuration (--allow-unstable)");
+  }
+
+  const std::filesystem::path out_dir = *args.out;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "smcpc simulate: cannot create '" << out_dir.string() << "': " << ec.message() << '\n';
+    return 1;
+  }
+
+  transport::InProcessBus bus;
+  runtime::LockstepSimulation sim(*scenario, bus);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& tr = sim.trajectory();
+  const double simulated = static_cast<double>(tr.steps) * tr.sample_time;
+  log->info("scenario='{}' steps={} agents={} wall_s={:.4f} realtime_factor={:.0f}", scenario->name,
+            tr.steps, tr.agents.size(), wall, wall > 0 ? simulated / wall : 0.0);
+  for (size_t i = 0; i < sim.counters().size(); ++i) {
+    const auto& c = sim.counters()[i];
+    if (c.cooperation_waiting || c.neighbor_rows_missing) {
+      log->info("agent='{}' steps_without_cooperation={} (waiting for first predictions) "
+                "steps_with_missing_rows={}",
+                tr.agents[i], c.cooperation_waiting, c.neighbor_rows_missing);
+    }
+  }
+
+  {
+    std::ofstream csv(out_dir / "trajectory.csv");
+    runtime::write_trajectory_csv(tr, csv);
+    std::ofstream json(out_dir / "summary.json");
+    const auto summary = runtime::summarize(scenario->name, tr);
+    runtime::write_summary_json(summary, json);
+    runtime::print_summary_table(summary, std::cout);
+    if (!csv || !json) {
+      std::cerr << "smcpc simulate: could not write the results into '" << out_dir.string() << "'\n";
+      return 1;
+    }
+  }
+  log->info("wrote '{}' and '{}'", (out_dir / "trajectory.csv").string(),
+            (out_dir / "summary.json").string());
+  return 0;
+}
+
+}  // namespace smcpc::cli

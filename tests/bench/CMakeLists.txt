@@ -1,0 +1,10 @@
+# Benchmarks (Google Benchmark): built, never run by ctest.
+find_package(benchmark REQUIRED)
+
+add_executable(controller_bench controller_bench.cpp)
+target_link_libraries(controller_bench PRIVATE smcpc_control benchmark::benchmark smcpc_warnings)
+
+add_executable(simulate_bench simulate_bench.cpp)
+target_link_libraries(simulate_bench PRIVATE smcpc_runtime smcpc_transport_inprocess
+                                             benchmark::benchmark smcpc_warnings)
+target_compile_definitions(simulate_bench PRIVATE SMCPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,19 @@
+# expect: 13:17: agents 'abs1' (on cloud 'cloud-a') and 'abs2' (on cloud 'cloud-b') are neighbours, but no link joins clouds 'cloud-a' and 'cloud-b'
+name: broken
+timing: {sample_time: 0.2, duration: 10}
+clouds:
+  - {name: cloud-a, intra_delay: 1, agents: [abs1]}
+  - {name: cloud-b, intra_delay: 1, agents: [abs2]}
+agents:
+  - name: abs1
+    mass: 19.5
+    inertia: 0.198
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs2]
+  - name: abs2
+    mass: 19.4
+    inertia: 0.195
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs1]
