@@ -29,10 +29,11 @@ Matrix63 kalman_gain(const AbsModel& model, const Vector3& process_noise,
     const Matrix3 S = C * P * C.transpose() + R;
     const Matrix63 L_next = A * P * C.transpose() * S.inverse();
     const Matrix6 P_next = A * P * A.transpose() + Q - L_next * S * L_next.transpose();
-    const double change = (P_next - P).norm() / std::max(1.0, P.norm());
+    // Relative to P itself: its entries are ~1e-6, so an absolute test would stop early.
+    const double change = (P_next - P).norm() / P.norm();
     P = 0.5 * (P_next + P_next.transpose());
     L = L_next;
-    if (change < 1e-15 && it > 10) {
+    if (change < 1e-14 && it > 10) {
       return L;
     }
   }

@@ -31,12 +31,14 @@ class Bus {
   virtual void publish(const CommandSample& sample) = 0;
   virtual void publish(const ActuationSample& sample) = 0;
   virtual void publish(const TruthSample& sample) = 0;
+  virtual void publish(const StatusSample& sample) = 0;
 
   virtual void subscribe(Handler<PoseSample> handler) = 0;
   virtual void subscribe(Handler<PredictionSample> handler) = 0;
   virtual void subscribe(Handler<CommandSample> handler) = 0;
   virtual void subscribe(Handler<ActuationSample> handler) = 0;
   virtual void subscribe(Handler<TruthSample> handler) = 0;
+  virtual void subscribe(Handler<StatusSample> handler) = 0;
 };
 
 }  // namespace smcpc::runtime

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace smcpc::runtime {
@@ -58,6 +59,19 @@ struct TruthSample {
   Step step = 0;
   std::array<double, 6> state{};  ///< x [m], y [m], phi [rad], vx [m/s], vy [m/s], omega [rad/s]
   std::array<double, 3> input{};  ///< fx [N], fy [N], torque [N m]
+};
+
+/// Every process -> launcher and monitors: health and progress, about once a
+/// step and at least once a second. Keyed by process.
+struct StatusSample {
+  enum class State : std::uint8_t { starting = 0, running = 1, stopping = 2, failed = 3 };
+  std::string process;  ///< e.g. "cloud-node/cloud-a"
+  Step step = 0;        ///< the last step the process completed
+  State state = State::starting;
+  std::uint64_t deadline_misses = 0;
+  std::uint64_t late_samples = 0;
+  std::uint64_t dropped_samples = 0;  ///< malformed input dropped at the boundary
+  double latency_s = 0.0;             ///< newest measured link latency [s]
 };
 
 }  // namespace smcpc::runtime

@@ -17,6 +17,7 @@ class InProcessBus final : public runtime::Bus {
   void publish(const runtime::CommandSample& s) override { deliver(command_, s); }
   void publish(const runtime::ActuationSample& s) override { deliver(actuation_, s); }
   void publish(const runtime::TruthSample& s) override { deliver(truth_, s); }
+  void publish(const runtime::StatusSample& s) override { deliver(status_, s); }
 
   void subscribe(runtime::Handler<runtime::PoseSample> h) override { pose_.push_back(std::move(h)); }
   void subscribe(runtime::Handler<runtime::PredictionSample> h) override {
@@ -29,6 +30,9 @@ class InProcessBus final : public runtime::Bus {
     actuation_.push_back(std::move(h));
   }
   void subscribe(runtime::Handler<runtime::TruthSample> h) override { truth_.push_back(std::move(h)); }
+  void subscribe(runtime::Handler<runtime::StatusSample> h) override {
+    status_.push_back(std::move(h));
+  }
 
  private:
   template <typename T>
@@ -41,6 +45,7 @@ class InProcessBus final : public runtime::Bus {
   std::vector<runtime::Handler<runtime::CommandSample>> command_;
   std::vector<runtime::Handler<runtime::ActuationSample>> actuation_;
   std::vector<runtime::Handler<runtime::TruthSample>> truth_;
+  std::vector<runtime::Handler<runtime::StatusSample>> status_;
 };
 
 }  // namespace smcpc::transport
