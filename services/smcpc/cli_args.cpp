@@ -1,6 +1,7 @@
 #include "cli_args.hpp"
 
 #include <algorithm>
+#include <iostream>
 
 namespace smcpc::cli {
 
@@ -40,11 +41,30 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
     } else if (a.config.empty()) {
       a.config = arg;
     } else {
-      throw UsageError{"unexpected argument '" + arg + "' (the scenario file is '" + a.config + "')"};
+      throw UsageError{"unexpected argument '" + arg + "' (the scenario file is '" + a.config +
+                       "')"};
     }
   }
   if (!a.help && a.config.empty()) throw UsageError{"missing the scenario file CONFIG"};
   return a;
+}
+
+Parsed parse_subcommand(int argc, char** argv, const char* name, const char* usage,
+                        const std::vector<std::string>& allowed, bool require_out) {
+  Parsed p;
+  try {
+    p.args = parse_args(argc, argv, 2, allowed);
+    if (require_out && !p.args.help && !p.args.out) throw UsageError{"missing --out DIR"};
+  } catch (const UsageError& e) {
+    std::cerr << "smcpc " << name << ": " << e.message << "\n" << usage;
+    p.exit_code = 2;
+    return p;
+  }
+  if (p.args.help) {
+    std::cout << usage;
+    p.exit_code = 0;
+  }
+  return p;
 }
 
 }  // namespace smcpc::cli

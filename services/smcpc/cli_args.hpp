@@ -25,4 +25,14 @@ struct UsageError {
 /// Parses argv[first..argc); `allowed` lists the flags this subcommand takes.
 Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& allowed);
 
+/// A subcommand's arguments (argv[2..]), or the exit code to return now:
+/// 0 after printing `usage` for --help, 2 after a usage error. `require_out`
+/// makes --out DIR mandatory.
+struct Parsed {
+  Args args;
+  int exit_code = -1;  ///< >= 0: return it
+};
+Parsed parse_subcommand(int argc, char** argv, const char* name, const char* usage,
+                        const std::vector<std::string>& allowed, bool require_out = false);
+
 }  // namespace smcpc::cli

@@ -37,7 +37,8 @@ struct NeighborSource {
 NeighborSource neighbor_source(const config::Scenario& sc, int i, int j) {
   const int ci = sc.cloud_of(i), cj = sc.cloud_of(j);
   if (ci == cj) return {"d", sc.clouds[static_cast<size_t>(ci)].name};
-  return {"n", sc.clouds[static_cast<size_t>(ci)].name + "<->" + sc.clouds[static_cast<size_t>(cj)].name};
+  return {"n", sc.clouds[static_cast<size_t>(ci)].name + "<->" +
+                   sc.clouds[static_cast<size_t>(cj)].name};
 }
 
 void write_matrix(runtime::JsonWriter& w, const Eigen::MatrixXd& m) {
@@ -64,8 +65,9 @@ void for_each_matrix(const control::AgentController& ctrl, F&& f) {
   f("M", ctrl.M()), f("Gamma_inv", ctrl.gamma_inverse());
 }
 
-void write_json(std::ostream& out, const config::Scenario& sc, const std::vector<AgentReport>& reports,
-                const control::LoopSpectrum& spec, bool matrices) {
+void write_json(std::ostream& out, const config::Scenario& sc,
+                const std::vector<AgentReport>& reports, const control::LoopSpectrum& spec,
+                bool matrices) {
   runtime::JsonWriter w(out);
   w.begin_object().field("scenario", sc.name).field("sample_time", sc.timing.sample_time);
   w.field("steps", static_cast<long long>(sc.timing.steps()));
@@ -91,7 +93,9 @@ void write_json(std::ostream& out, const config::Scenario& sc, const std::vector
     write_matrix(w, p.controller.L);
     w.key("poles").begin_array();
     for (Eigen::Index k = 0; k < r.observer_poles.size(); ++k) {
-      w.begin_object().field("re", r.observer_poles[k].real()).field("im", r.observer_poles[k].imag());
+      w.begin_object()
+          .field("re", r.observer_poles[k].real())
+          .field("im", r.observer_poles[k].imag());
       w.end_object();
     }
     w.end_array().end_object();
@@ -132,8 +136,9 @@ void write_json(std::ostream& out, const config::Scenario& sc, const std::vector
   w.end_object();
 }
 
-void write_text(std::ostream& out, const config::Scenario& sc, const std::vector<AgentReport>& reports,
-                const control::LoopSpectrum& spec, bool matrices) {
+void write_text(std::ostream& out, const config::Scenario& sc,
+                const std::vector<AgentReport>& reports, const control::LoopSpectrum& spec,
+                bool matrices) {
   char line[256];
   std::snprintf(line, sizeof line, "scenario %s: T = %g s, %lld steps, %zu agents on %zu clouds\n",
                 sc.name.c_str(), sc.timing.sample_time, static_cast<long long>(sc.timing.steps()),
@@ -144,9 +149,9 @@ void write_text(std::ostream& out, const config::Scenario& sc, const std::vector
     const auto& sh = p.controller.shape;
     const auto& g = p.controller.gains;
     out << "\nagent " << p.name << " on " << r.cloud << "\n";
-    std::snprintf(line, sizeof line,
-                  "  delays [steps]: s = %d, a = %d, tau = %d, cbar = %d%s\n", p.s, p.a, p.a + p.s,
-                  sh.cbar, sh.tau() == p.a + p.s ? "" : " (prediction off: compensates none)");
+    std::snprintf(line, sizeof line, "  delays [steps]: s = %d, a = %d, tau = %d, cbar = %d%s\n",
+                  p.s, p.a, p.a + p.s, sh.cbar,
+                  sh.tau() == p.a + p.s ? "" : " (prediction off: compensates none)");
     out << line;
     for (const auto& n : p.neighbors) {
       const auto src = neighbor_source(sc, p.index, n.agent);
@@ -155,26 +160,31 @@ void write_text(std::ostream& out, const config::Scenario& sc, const std::vector
     }
     std::snprintf(line, sizeof line, "  horizons: N_u = %d, N_y = %d\n", sh.Nu, sh.Ny);
     out << line;
-    std::snprintf(line, sizeof line, "  zeta: x %.6g, y %.6g, phi %.6g\n", g.zeta[0], g.zeta[1], g.zeta[2]);
+    std::snprintf(line, sizeof line, "  zeta: x %.6g, y %.6g, phi %.6g\n", g.zeta[0], g.zeta[1],
+                  g.zeta[2]);
     out << line;
-    out << "  observer L:\n" << p.controller.L.format(Eigen::IOFormat(6, 0, " ", "\n", "    [", "]")) << "\n";
+    out << "  observer L:\n"
+        << p.controller.L.format(Eigen::IOFormat(6, 0, " ", "\n", "    [", "]")) << "\n";
     out << "  eigenvalues of A - L C:";
     for (Eigen::Index k = 0; k < r.observer_poles.size(); ++k) {
-      std::snprintf(line, sizeof line, " %.6g%+.6gi", r.observer_poles[k].real(), r.observer_poles[k].imag());
+      std::snprintf(line, sizeof line, " %.6g%+.6gi", r.observer_poles[k].real(),
+                    r.observer_poles[k].imag());
       out << line;
     }
     out << "\n  reaching law (eq. 45):\n";
     for (int a = 0; a < 3; ++a) {
       const bool ok = r.one_minus_qT[a] > 0 && g.zeta[a] >= r.band_needed[a];
-      std::snprintf(line, sizeof line,
-                    "    %-3s 1 - qT = %.6g > 0; eq. 47 outside the band needs zeta >= eps T/(2 - qT) "
-                    "= %.6g: %s\n",
-                    kAxes[a], r.one_minus_qT[a], r.band_needed[a], ok ? "holds" : "FAILS");
+      std::snprintf(
+          line, sizeof line,
+          "    %-3s 1 - qT = %.6g > 0; eq. 47 outside the band needs zeta >= eps T/(2 - qT) "
+          "= %.6g: %s\n",
+          kAxes[a], r.one_minus_qT[a], r.band_needed[a], ok ? "holds" : "FAILS");
       out << line;
     }
     if (matrices) {
       const control::AgentController ctrl(p.controller);
-      for_each_matrix(ctrl, [&](const char* name, const Eigen::MatrixXd& m) { print_matrix(out, name, m); });
+      for_each_matrix(
+          ctrl, [&](const char* name, const Eigen::MatrixXd& m) { print_matrix(out, name, m); });
     }
   }
   out << "\nstability of the networked closed loop (" << spec.state_dimension << " states):\n";
@@ -183,23 +193,17 @@ void write_text(std::ostream& out, const config::Scenario& sc, const std::vector
                   kAxes[a], spec.inside_band[a], spec.outside_band[a]);
     out << line;
   }
-  out << (spec.stable() ? "verdict: stable\n" : "verdict: UNSTABLE (simulate refuses it without --allow-unstable)\n");
+  out << (spec.stable() ? "verdict: stable\n"
+                        : "verdict: UNSTABLE (simulate refuses it without --allow-unstable)\n");
 }
 
 }  // namespace
 
 int run_explain(int argc, char** argv) {
-  Args args;
-  try {
-    args = parse_args(argc, argv, 2, {"--set", "--json", "--matrices"});
-  } catch (const UsageError& e) {
-    std::cerr << "smcpc explain: " << e.message << "\n" << kUsage;
-    return 2;
-  }
-  if (args.help) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Parsed parsed =
+      parse_subcommand(argc, argv, "explain", kUsage, {"--set", "--json", "--matrices"});
+  if (parsed.exit_code >= 0) return parsed.exit_code;
+  const Args& args = parsed.args;
   const auto scenario = load_or_report(args);
   if (!scenario) return 2;
   const auto plans = runtime::plan_agents(*scenario);

@@ -24,18 +24,10 @@ constexpr const char* kUsage =
 }  // namespace
 
 int run_simulate(int argc, char** argv) {
-  Args args;
-  try {
-    args = parse_args(argc, argv, 2, {"--set", "--out", "--allow-unstable"});
-    if (!args.help && !args.out) throw UsageError{"missing --out DIR"};
-  } catch (const UsageError& e) {
-    std::cerr << "smcpc simulate: " << e.message << "\n" << kUsage;
-    return 2;
-  }
-  if (args.help) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Parsed parsed = parse_subcommand(argc, argv, "simulate", kUsage,
+                                         {"--set", "--out", "--allow-unstable"}, true);
+  if (parsed.exit_code >= 0) return parsed.exit_code;
+  const Args& args = parsed.args;
   const auto scenario = load_or_report(args);
   if (!scenario) return 2;
   auto log = spdlog::default_logger()->clone("simulate");
@@ -44,8 +36,8 @@ int run_simulate(int argc, char** argv) {
   const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
   const char* axes[] = {"x", "y", "phi"};
   for (size_t a = 0; a < 3; ++a) {
-    log->info("stability axis='{}' spectral_radius_inside_band={:.6f} outside_band={:.6f}",
-              axes[a], spectrum.inside_band[a], spectrum.outside_band[a]);
+    log->info("stability axis='{}' spectral_radius_inside_band={:.6f} outside_band={:.6f}", axes[a],
+              spectrum.inside_band[a], spectrum.outside_band[a]);
   }
   if (!spectrum.stable()) {
     if (!args.allow_unstable) {
@@ -62,7 +54,8 @@ int run_simulate(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
-    std::cerr << "smcpc simulate: cannot create '" << out_dir.string() << "': " << ec.message() << '\n';
+    std::cerr << "smcpc simulate: cannot create '" << out_dir.string() << "': " << ec.message()
+              << '\n';
     return 1;
   }
 
@@ -78,9 +71,10 @@ int run_simulate(int argc, char** argv) {
   for (size_t i = 0; i < sim.counters().size(); ++i) {
     const auto& c = sim.counters()[i];
     if (c.cooperation_waiting || c.neighbor_rows_missing) {
-      log->info("agent='{}' steps_without_cooperation={} (waiting for first predictions) "
-                "steps_with_missing_rows={}",
-                tr.agents[i], c.cooperation_waiting, c.neighbor_rows_missing);
+      log->info(
+          "agent='{}' steps_without_cooperation={} (waiting for first predictions) "
+          "steps_with_missing_rows={}",
+          tr.agents[i], c.cooperation_waiting, c.neighbor_rows_missing);
     }
   }
 
@@ -92,7 +86,8 @@ int run_simulate(int argc, char** argv) {
     runtime::write_summary_json(summary, json);
     runtime::print_summary_table(summary, std::cout);
     if (!csv || !json) {
-      std::cerr << "smcpc simulate: could not write the results into '" << out_dir.string() << "'\n";
+      std::cerr << "smcpc simulate: could not write the results into '" << out_dir.string()
+                << "'\n";
       return 1;
     }
   }
