@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(smcpc VERSION 0.1.0 LANGUAGES CXX)
+project(smcpc VERSION 0.1.0 LANGUAGES C CXX)
 
 # Build options. Every knob is documented in README.md ("Build options").
 option(SMCPC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -47,8 +47,11 @@ endif()
 add_subdirectory(lib/control)
 add_subdirectory(lib/config)
 add_subdirectory(lib/runtime)
-add_subdirectory(lib/transport/inprocess)
+add_subdirectory(lib/transport)
 add_subdirectory(services/smcpc)
+if(SMCPC_HAVE_FASTDDS AND SMCPC_BUILD_BENCHMARKS)
+  add_subdirectory(tools/fastdds-pingpong)
+endif()
 
 if(SMCPC_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,9 @@ endif()
 # In-process integration tests (label `integration`).
 add_subdirectory(integration)
 
+# Transport tests (label `transport`).
+add_subdirectory(transport)
+
 if(SMCPC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

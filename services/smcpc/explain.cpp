@@ -77,7 +77,8 @@ void write_json(std::ostream& out, const config::Scenario& sc,
     const auto& sh = p.controller.shape;
     w.begin_object().field("name", p.name).field("cloud", r.cloud);
     w.key("delays").begin_object().field("s", p.s).field("a", p.a).field("tau", p.a + p.s);
-    w.field("cbar", sh.cbar).field("compensated_a", sh.a).field("compensated_s", sh.s);
+    w.field("cbar", sh.cbar).field("cbar_paper", p.paper_cbar);
+    w.field("compensated_a", sh.a).field("compensated_s", sh.s);
     w.key("c").begin_array();
     for (const auto& n : p.neighbors) {
       const auto src = neighbor_source(sc, p.index, n.agent);
@@ -153,6 +154,13 @@ void write_text(std::ostream& out, const config::Scenario& sc,
                   p.s, p.a, p.a + p.s, sh.cbar,
                   sh.tau() == p.a + p.s ? "" : " (prediction off: compensates none)");
     out << line;
+    if (sh.cbar != p.paper_cbar) {
+      std::snprintf(line, sizeof line,
+                    "    (eq. 26 gives cbar = %d; raised to %d so that every reader of this "
+                    "agent's prediction finds its rows)\n",
+                    p.paper_cbar, sh.cbar);
+      out << line;
+    }
     for (const auto& n : p.neighbors) {
       const auto src = neighbor_source(sc, p.index, n.agent);
       out << "    c(" << p.name << "," << sc.agents[static_cast<size_t>(n.agent)].name

@@ -8,3 +8,6 @@ add_executable(simulate_bench simulate_bench.cpp)
 target_link_libraries(simulate_bench PRIVATE smcpc_runtime smcpc_transport_inprocess
                                              benchmark::benchmark smcpc_warnings)
 target_compile_definitions(simulate_bench PRIVATE SMCPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(transport_pingpong transport_pingpong.cpp)
+target_link_libraries(transport_pingpong PRIVATE smcpc_transport smcpc_warnings)

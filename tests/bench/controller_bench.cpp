@@ -29,11 +29,13 @@ struct Fixture {
     spec.gains.q = {0.02, 0.02, 0.3};
     spec.gains.c = {0.15, 0.15, 0.2};
     spec.gains.eps = {0.005, 0.005, 0.01};
-    for (int a = 0; a < 3; ++a) spec.gains.zeta[a] = default_zeta(spec.gains.q[a], spec.gains.eps[a], 0.2);
+    for (int a = 0; a < 3; ++a)
+      spec.gains.zeta[a] = default_zeta(spec.gains.q[a], spec.gains.eps[a], 0.2);
     spec.shape = {1, 1, Nu, Ny, 3};
     spec.reference = {RampRef{0.8, -0.007, 430}, ConstantRef{1.25}, ConstantRef{0}};
     for (int j = 0; j < neighbors; ++j) {
-      spec.neighbors.push_back({Vector3(30, 20, 0.2), {RampRef{2.1, -0.007, 430}, ConstantRef{0.5}, ConstantRef{0}}});
+      spec.neighbors.push_back(
+          {Vector3(30, 20, 0.2), {RampRef{2.1, -0.007, 430}, ConstantRef{0.5}, ConstantRef{0}}});
       rows.emplace_back(static_cast<size_t>(3 * (Ny + 8)), 0.3 + 0.01 * j);
     }
     for (auto& r : rows) nbr.push_back({true, 0, static_cast<int>(r.size() / 3), r.data()});
@@ -45,7 +47,8 @@ struct Fixture {
 };
 
 void BM_ControllerStep(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+            static_cast<int>(state.range(2)));
   AgentController ctrl(f.spec);
   ctrl.reset(f.y);
   long k = 0;
@@ -60,7 +63,8 @@ void BM_ControllerStep(benchmark::State& state) {
 // The naive step: rebuild every stacked matrix and M, compute gamma, then
 // solve min ||sqrt(W)(r - Phi C)||^2 + ||sqrt(W_i) C||^2 by Householder QR.
 void BM_BaselineStep(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+            static_cast<int>(state.range(2)));
   ControllerSpec plain = f.spec;
   plain.cooperation = false;
   const Vector6 x_hat = (Vector6() << f.y, Vector3::Zero()).finished();
@@ -76,8 +80,7 @@ void BM_BaselineStep(benchmark::State& state) {
     const auto& p = fresh.predictor();
     const VectorX gamma = fresh.u_hat();
     const MatrixX Phi = p.H_Y.bottomRows(3 * Ny) * fresh.M();
-    const VectorX y0 =
-        (p.E_Y * x_hat + p.F_Y * f.y + p.G_Y * u_past + p.H_Y * gamma).tail(3 * Ny);
+    const VectorX y0 = (p.E_Y * x_hat + p.F_Y * f.y + p.G_Y * u_past + p.H_Y * gamma).tail(3 * Ny);
     const auto m = static_cast<int>(f.nbr.size());
     MatrixX A = MatrixX::Zero(3 * Ny * m + n, n);
     VectorX b = VectorX::Zero(3 * Ny * m + n);
@@ -87,9 +90,14 @@ void BM_BaselineStep(benchmark::State& state) {
         for (int axis = 0; axis < 3; ++axis) {
           const int row = 3 * Ny * j + 3 * blk + axis;
           const double w = std::sqrt(f.spec.neighbors[static_cast<size_t>(j)].W[axis]);
-          const double ydj = evaluate(f.spec.neighbors[static_cast<size_t>(j)].reference[static_cast<size_t>(axis)], st * 0.2).value;
+          const double ydj =
+              evaluate(
+                  f.spec.neighbors[static_cast<size_t>(j)].reference[static_cast<size_t>(axis)],
+                  st * 0.2)
+                  .value;
           const double ydi = evaluate(f.spec.reference[static_cast<size_t>(axis)], st * 0.2).value;
-          const double yj = f.nbr[static_cast<size_t>(j)].data[3 * (st - f.nbr[static_cast<size_t>(j)].first_step) + axis];
+          const double yj = f.nbr[static_cast<size_t>(j)]
+                                .data[3 * (st - f.nbr[static_cast<size_t>(j)].first_step) + axis];
           b[row] = w * ((yj - ydj) - (y0[3 * blk + axis] - ydi));
           A.row(row) = w * Phi.row(3 * blk + axis);
         }

@@ -28,7 +28,8 @@ runtime::Trajectory simulate(const config::Scenario& sc) {
 double worst_x_error(const runtime::Trajectory& tr, runtime::Step from, runtime::Step to) {
   double worst = 0.0;
   for (runtime::Step k = from; k < to; ++k) {
-    for (size_t a = 0; a < tr.agents.size(); ++a) worst = std::max(worst, std::abs(tr.error(k, a, 0)));
+    for (size_t a = 0; a < tr.agents.size(); ++a)
+      worst = std::max(worst, std::abs(tr.error(k, a, 0)));
   }
   return worst;
 }
@@ -49,9 +50,10 @@ TEST(PaperExperiment, RampTrackingIsExactInSteadyState) {
 TEST(PaperExperiment, UncompensatedBaselineIsMeasurablyWorse) {
   // a = s = 3: with prediction off the controller treats y(k-3) as y(k) and
   // its command as applied at once (a 1.2 s round trip it ignores).
-  const std::vector<std::string> delays{"agents.abs1.sensor_delay=3", "agents.abs1.actuator_delay=3",
-                                        "agents.abs2.sensor_delay=3", "agents.abs2.actuator_delay=3",
-                                        "agents.abs3.sensor_delay=3", "agents.abs3.actuator_delay=3"};
+  const std::vector<std::string> delays{
+      "agents.abs1.sensor_delay=3", "agents.abs1.actuator_delay=3",
+      "agents.abs2.sensor_delay=3", "agents.abs2.actuator_delay=3",
+      "agents.abs3.sensor_delay=3", "agents.abs3.actuator_delay=3"};
   auto with = delays;
   const auto compensated_sc = config::load_scenario(kExperiment, with);
   with.push_back("controller.prediction=false");
@@ -117,19 +119,22 @@ agents:
   x.head<3>() = plans[0].initial;
   double worst = 0.0;
   for (runtime::Step k = 0; k < tr.steps; ++k) {
-    for (int n = 0; n < 6; ++n) worst = std::max(worst, std::abs(tr.at(k, 0).state[static_cast<size_t>(n)] - x[n]));
+    for (int n = 0; n < 6; ++n)
+      worst = std::max(worst, std::abs(tr.at(k, 0).state[static_cast<size_t>(n)] - x[n]));
     control::Vector3 u = control::Vector3::Zero();
     if (k >= 2) {
       control::TrackingPoint p;
       for (int axis = 0; axis < 3; ++axis) {
-        const auto r = control::evaluate(sc.agents[0].reference[static_cast<size_t>(axis)], static_cast<double>(k) * 0.2);
+        const auto r = control::evaluate(sc.agents[0].reference[static_cast<size_t>(axis)],
+                                         static_cast<double>(k) * 0.2);
         p.e[axis] = x[axis] - r.value;
         p.e_v[axis] = x[axis + 3] - r.rate;
         p.a_d[axis] = r.acceleration;
       }
       u = control::sliding_mode_law(spec.gains, mj, p);
     }
-    for (int n = 0; n < 3; ++n) worst = std::max(worst, std::abs(tr.at(k, 0).input[static_cast<size_t>(n)] - u[n]));
+    for (int n = 0; n < 3; ++n)
+      worst = std::max(worst, std::abs(tr.at(k, 0).input[static_cast<size_t>(n)] - u[n]));
     x = spec.model.A * x + spec.model.B * u;
   }
   EXPECT_LT(worst, 1e-9);
@@ -140,15 +145,18 @@ TEST(Runtime, FormationHoldsInThePaperExperiment) {
   const auto summary = runtime::summarize("paper-experiment", tr);
   for (int axis = 0; axis < 3; ++axis) {
     EXPECT_LT(summary.formation[static_cast<size_t>(axis)].steady_state, 1e-3) << "axis " << axis;
-    EXPECT_FALSE(std::isnan(summary.formation[static_cast<size_t>(axis)].settle_fine_s)) << "axis " << axis;
+    EXPECT_FALSE(std::isnan(summary.formation[static_cast<size_t>(axis)].settle_fine_s))
+        << "axis " << axis;
   }
 }
 
 TEST(Stability, PaperWeightsWithLongHorizonsAreUnstableAndTheDefaultIsStable) {
-  const auto stable = control::closed_loop_spectrum(runtime::loop_agents(runtime::plan_agents(config::load_scenario(kExperiment))));
+  const auto stable = control::closed_loop_spectrum(
+      runtime::loop_agents(runtime::plan_agents(config::load_scenario(kExperiment))));
   EXPECT_TRUE(stable.stable());
-  const auto unstable = control::closed_loop_spectrum(runtime::loop_agents(runtime::plan_agents(
-      config::load_scenario(kExperiment, {"controller.horizon.Nu=4", "controller.horizon.Ny=10"}))));
+  const auto unstable =
+      control::closed_loop_spectrum(runtime::loop_agents(runtime::plan_agents(config::load_scenario(
+          kExperiment, {"controller.horizon.Nu=4", "controller.horizon.Ny=10"}))));
   EXPECT_FALSE(unstable.stable());
   // MATH-NOTES: the attitude channel fails first.
   EXPECT_GE(unstable.inside_band[2], 1.0);
@@ -161,7 +169,8 @@ TEST(Stability, SpectralRadiusPredictsGrowthOfTheSimulatedLoop) {
       kExperiment, {"controller.horizon.Nu=4", "controller.horizon.Ny=10", "timing.duration=120"});
   const auto tr = simulate(unstable_sc);
   double late = 0.0;
-  for (runtime::Step k = tr.steps - 50; k < tr.steps; ++k) late = std::max(late, std::abs(tr.error(k, 0, 2)));
+  for (runtime::Step k = tr.steps - 50; k < tr.steps; ++k)
+    late = std::max(late, std::abs(tr.error(k, 0, 2)));
   EXPECT_GT(late, 1.0) << "the attitude of an unstable loop should have diverged";
 }
 

@@ -14,7 +14,11 @@ constexpr std::string_view kTopKeys[] = {"name",  "timing",     "transport", "cl
                                          "links", "controller", "agents"};
 constexpr std::string_view kTimingKeys[] = {"sample_time", "duration", "clock"};
 constexpr std::string_view kClocks[] = {"lockstep", "realtime"};
-constexpr std::string_view kTransportKeys[] = {"vendor", "domain_id"};
+constexpr std::string_view kTransportKeys[] = {"vendor", "domain_id", "qos"};
+constexpr std::string_view kQosKeys[] = {"depth", "heartbeat", "topics"};
+constexpr std::string_view kTopicKeys[] = {"pose",      "prediction", "command",
+                                           "actuation", "truth",      "status"};
+constexpr std::string_view kTopicQosKeys[] = {"depth", "reliable"};
 constexpr std::string_view kVendors[] = {"inprocess", "fastdds", "cyclonedds"};
 constexpr std::string_view kCloudKeys[] = {"name", "intra_delay", "agents"};
 constexpr std::string_view kLinkKeys[] = {"clouds", "delay"};
@@ -132,6 +136,30 @@ class Parser {
     }
     if (const Cursor* c = m->find("domain_id")) {
       transport.domain_id = r_.integer(*c, 0, 232).value_or(transport.domain_id);
+    }
+    if (const Cursor* c = m->find("qos")) read_qos(*c, transport.qos);
+  }
+
+  void read_qos(const Cursor& at, QosConfig& qos) {
+    const std::optional<MapView> m = r_.map(at, kQosKeys);
+    if (!m) return;
+    if (const Cursor* c = m->find("depth"))
+      qos.depth = r_.integer(*c, 1, 100000).value_or(qos.depth);
+    if (const Cursor* c = m->find("heartbeat")) {
+      qos.heartbeat = r_.number(*c, Sign::positive, "s").value_or(qos.heartbeat);
+    }
+    const Cursor* topics = m->find("topics");
+    if (topics == nullptr) return;
+    const std::optional<MapView> tm = r_.map(*topics, kTopicKeys);
+    if (!tm) return;
+    for (std::string_view key : kTopicKeys) {
+      const Cursor* t = tm->find(key);
+      if (t == nullptr) continue;
+      const std::optional<MapView> q = r_.map(*t, kTopicQosKeys);
+      if (!q) continue;
+      TopicQosConfig& out = qos.topics[std::string(key)];
+      if (const Cursor* c = q->find("depth")) out.depth = r_.integer(*c, 1, 100000);
+      if (const Cursor* c = q->find("reliable")) out.reliable = r_.boolean(*c);
     }
   }
 

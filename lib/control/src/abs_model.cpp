@@ -9,9 +9,9 @@ namespace smcpc::control {
 AbsModel make_abs_model(double mass, double inertia, double T) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(mass) || !positive(inertia) || !positive(T)) {
-    throw std::invalid_argument("ABS model needs finite positive mass, inertia and T; got m=" +
-                                std::to_string(mass) + " J=" + std::to_string(inertia) +
-                                " T=" + std::to_string(T));
+    throw std::invalid_argument(
+        "ABS model needs finite positive mass, inertia and T; got m=" + std::to_string(mass) +
+        " J=" + std::to_string(inertia) + " T=" + std::to_string(T));
   }
   AbsModel m;
   m.mass = mass;

@@ -41,8 +41,9 @@ AgentController::AgentController(ControllerSpec spec) : spec_(std::move(spec)) {
   const VectorX sq = repeat(g.q, nu);
   const VectorX sc = repeat(g.c, nu);
   // Eq. 38: M = (I + I_mJ S_q H_S + I_mJ S_c H_V)^-1.
-  const MatrixX M_inv = MatrixX::Identity(3 * nu, 3 * nu) +
-                        mj.asDiagonal() * (sq.asDiagonal() * pred_.H_S + sc.asDiagonal() * pred_.H_V);
+  const MatrixX M_inv =
+      MatrixX::Identity(3 * nu, 3 * nu) +
+      mj.asDiagonal() * (sq.asDiagonal() * pred_.H_S + sc.asDiagonal() * pred_.H_V);
   M_ = M_inv.inverse();
   M_neg_mj_ = -M_ * mj.asDiagonal();
 
@@ -103,7 +104,8 @@ double AgentController::saturate(double s, int axis) const {
   return sat(s, zeta);
 }
 
-StepStatus AgentController::step(long k, const Vector3& y, std::span<const NeighborPrediction> nbr) {
+StepStatus AgentController::step(long k, const Vector3& y,
+                                 std::span<const NeighborPrediction> nbr) {
   const PredictorShape& sh = spec_.shape;
   const auto& g = spec_.gains;
   const double T = spec_.model.T;
@@ -185,15 +187,15 @@ StepStatus AgentController::step(long k, const Vector3& y, std::span<const Neigh
           const double t = static_cast<double>(step_of_row) * T;
           for (int axis = 0; axis < 3; ++axis) {
             const int i = 3 * b + axis;
-            const double e_j = p.data[3 * row + axis] -
-                               evaluate(ns.reference[static_cast<size_t>(axis)], t).value;
+            const double e_j =
+                p.data[3 * row + axis] - evaluate(ns.reference[static_cast<size_t>(axis)], t).value;
             acc_[i] += ns.W[axis] * (e_j - e_own_[i]);
           }
         }
       }
       if (status == StepStatus::ok) {
-        c_hat_.noalias() = K_ * acc_;            // eq. 40
-        u_hat_.noalias() += coop_gain_ * acc_;   // eq. 37: U-hat = gamma + M C-hat
+        c_hat_.noalias() = K_ * acc_;           // eq. 40
+        u_hat_.noalias() += coop_gain_ * acc_;  // eq. 37: U-hat = gamma + M C-hat
       }
     }
   }

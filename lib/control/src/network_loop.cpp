@@ -57,7 +57,9 @@ struct Layout {
   int size = 0;
 };
 
-int packet_length(const LoopAgent& a) { return 3 * a.spec.shape.output_blocks(); }
+int packet_length(const LoopAgent& a) {
+  return 3 * a.spec.shape.output_blocks();
+}
 
 Layout make_layout(const std::vector<LoopAgent>& agents) {
   Layout l;
@@ -170,7 +172,8 @@ class NetworkStepper {
         for (int r = 0; r + 1 < c; ++r) {
           out.segment(lo.packets[m] + len * r, len) = x.segment(lo.packets[m] + len * (r + 1), len);
         }
-        if (c > 0) out.segment(lo.packets[m] + len * (c - 1), len) = packets[static_cast<size_t>(j)];
+        if (c > 0)
+          out.segment(lo.packets[m] + len * (c - 1), len) = packets[static_cast<size_t>(j)];
       }
     }
     return out;
@@ -189,7 +192,8 @@ double axis_radius(const MatrixX& F, int axis) {
   const int m = static_cast<int>(idx.size());
   MatrixX sub(m, m);
   for (int r = 0; r < m; ++r) {
-    for (int c = 0; c < m; ++c) sub(r, c) = F(idx[static_cast<size_t>(r)], idx[static_cast<size_t>(c)]);
+    for (int c = 0; c < m; ++c)
+      sub(r, c) = F(idx[static_cast<size_t>(r)], idx[static_cast<size_t>(c)]);
   }
   if (m == 0) return 0.0;
   Eigen::EigenSolver<MatrixX> es(sub, false);

@@ -16,8 +16,8 @@ Matrix63 kalman_gain(const AbsModel& model, const Vector3& process_noise,
                                   std::to_string(i) + ")");
     }
   }
-  const Matrix6 Q = model.B * process_noise.cwiseProduct(process_noise).asDiagonal() *
-                    model.B.transpose();
+  const Matrix6 Q =
+      model.B * process_noise.cwiseProduct(process_noise).asDiagonal() * model.B.transpose();
   const Matrix3 R = measurement_noise.cwiseProduct(measurement_noise).asDiagonal();
   const Matrix6& A = model.A;
   const Matrix36& C = model.C;

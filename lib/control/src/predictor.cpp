@@ -107,7 +107,7 @@ std::vector<Vector6> recursive_prediction(const AbsModel& model, const Matrix63&
   if (tau == 0) {
     x = model.A_inv * z;  // x-hat(k|k)
   } else {
-    x = z + model.B * past(1);  // eq. 21: x-hat(k-s+1|k-s)
+    x = z + model.B * past(1);                                           // eq. 21: x-hat(k-s+1|k-s)
     for (int l = 2; l <= tau; ++l) x = model.A * x + model.B * past(l);  // eq. 22
   }
   std::vector<Vector6> out;

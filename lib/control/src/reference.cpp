@@ -30,6 +30,8 @@ struct Evaluator {
 
 }  // namespace
 
-RefPoint evaluate(const AxisReference& ref, double t) { return std::visit(Evaluator{t}, ref); }
+RefPoint evaluate(const AxisReference& ref, double t) {
+  return std::visit(Evaluator{t}, ref);
+}
 
 }  // namespace smcpc::control

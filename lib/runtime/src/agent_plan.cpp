@@ -9,38 +9,45 @@
 namespace smcpc::runtime {
 namespace {
 
-control::Vector3 vec(const config::Vec3& v) { return {v[0], v[1], v[2]}; }
+control::Vector3 vec(const config::Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
 
 // The delays a controller compensates: the real ones, or none when prediction
 // is off (the uncompensated baseline treats y(k-s) as y(k) and its command as
 // applied at once).
-int model_a(const config::Agent& ag) { return ag.controller.prediction ? ag.actuator_delay : 0; }
-int model_s(const config::Agent& ag) { return ag.controller.prediction ? ag.sensor_delay : 0; }
+int model_a(const config::Agent& ag) {
+  return ag.controller.prediction ? ag.actuator_delay : 0;
+}
+int model_s(const config::Agent& ag) {
+  return ag.controller.prediction ? ag.sensor_delay : 0;
+}
 
 }  // namespace
+
+int paper_cbar(const config::Scenario& sc, int i) {
+  const auto nb = sc.neighbor_indices(i);
+  if (nb.empty()) return 0;
+  int abar = 0, c_max = 0;
+  for (int j : nb) {
+    abar = std::max(abar, model_a(sc.agents[static_cast<size_t>(j)]));
+    c_max = std::max(c_max, sc.controller_delay(i, j));
+  }
+  return std::max(0, abar - model_a(sc.agents[static_cast<size_t>(i)]) + c_max);
+}
 
 int prediction_extension(const config::Scenario& sc, int i) {
   const auto& me = sc.agents[static_cast<size_t>(i)];
   const int a_i = model_a(me);
-  int cbar = 0;
-  // The paper's cbar_i over i's own neighbours.
-  const auto nb = sc.neighbor_indices(i);
-  if (!nb.empty()) {
-    int abar = 0, c_max = 0;
-    for (int j : nb) {
-      abar = std::max(abar, model_a(sc.agents[static_cast<size_t>(j)]));
-      c_max = std::max(c_max, sc.controller_delay(i, j));
-    }
-    cbar = std::max(cbar, abar - a_i + c_max);
-  }
+  int cbar = paper_cbar(sc, i);
   // Every reader m of i's prediction needs rows up to (k - c_mi) + c_mi + a_m + Ny_m
   // from a packet sent at k - c_mi that ends at (k - c_mi) + a_i + Ny_i + cbar_i.
   for (int m = 0; m < static_cast<int>(sc.agents.size()); ++m) {
     const auto reads = sc.neighbor_indices(m);
     if (std::find(reads.begin(), reads.end(), i) == reads.end()) continue;
     const auto& reader = sc.agents[static_cast<size_t>(m)];
-    const int need = sc.controller_delay(m, i) + model_a(reader) + reader.controller.Ny - a_i -
-                     me.controller.Ny;
+    const int need =
+        sc.controller_delay(m, i) + model_a(reader) + reader.controller.Ny - a_i - me.controller.Ny;
     cbar = std::max(cbar, need);
   }
   return cbar;
@@ -54,6 +61,7 @@ std::vector<AgentPlan> plan_agents(const config::Scenario& sc) {
     const auto& cc = ag.controller;
     AgentPlan p;
     p.index = i;
+    p.paper_cbar = paper_cbar(sc, i);
     p.name = ag.name;
     p.a = ag.actuator_delay;
     p.s = ag.sensor_delay;
@@ -66,9 +74,9 @@ std::vector<AgentPlan> plan_agents(const config::Scenario& sc) {
     spec.gains.c = vec(cc.c);
     spec.gains.eps = vec(cc.eps);
     for (int axis = 0; axis < 3; ++axis) {
-      spec.gains.zeta[axis] = cc.zeta ? (*cc.zeta)[static_cast<size_t>(axis)]
-                                      : control::default_zeta(spec.gains.q[axis],
-                                                              spec.gains.eps[axis], T);
+      spec.gains.zeta[axis] =
+          cc.zeta ? (*cc.zeta)[static_cast<size_t>(axis)]
+                  : control::default_zeta(spec.gains.q[axis], spec.gains.eps[axis], T);
     }
     spec.L = cc.observer.kind == config::ObserverKind::kalman
                  ? control::kalman_gain(spec.model, vec(cc.observer.process_noise),

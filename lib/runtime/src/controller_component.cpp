@@ -14,7 +14,8 @@ ControllerComponent::ControllerComponent(const AgentPlan& plan, Bus& bus)
   command_.agent = agent();
   prediction_.agent = agent();
   bus_.subscribe(Handler<PoseSample>([this](const PoseSample& p) { on_pose(p); }));
-  bus_.subscribe(Handler<PredictionSample>([this](const PredictionSample& p) { on_prediction(p); }));
+  bus_.subscribe(
+      Handler<PredictionSample>([this](const PredictionSample& p) { on_prediction(p); }));
 }
 
 void ControllerComponent::on_pose(const PoseSample& p) {

@@ -65,7 +65,8 @@ RunSummary summarize(const std::string& scenario_name, const Trajectory& tr) {
       const auto ax = static_cast<size_t>(axis);
       am.axes[ax] = error_metrics(e, tr.sample_time, kCoarseBand[ax], kFineBand[ax]);
       for (size_t k = 0; k < n; ++k) {
-        am.peak_input[ax] = std::max(am.peak_input[ax], std::abs(tr.at(static_cast<Step>(k), a).input[ax]));
+        am.peak_input[ax] =
+            std::max(am.peak_input[ax], std::abs(tr.at(static_cast<Step>(k), a).input[ax]));
       }
     }
     s.agents.push_back(am);

@@ -17,7 +17,8 @@ Recorder::Recorder(const config::Scenario& scenario, Bus& bus) : scenario_(scena
     row.input = t.input;
     const double time = static_cast<double>(t.step) * trajectory_.sample_time;
     const auto& ref = scenario_.agents[t.agent].reference;
-    for (size_t axis = 0; axis < 3; ++axis) row.reference[axis] = control::evaluate(ref[axis], time).value;
+    for (size_t axis = 0; axis < 3; ++axis)
+      row.reference[axis] = control::evaluate(ref[axis], time).value;
     row.recorded = true;
   }));
 }

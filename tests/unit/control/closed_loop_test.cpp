@@ -52,7 +52,8 @@ std::vector<Vector6> delayed_loop(const ControllerSpec& spec, const Vector3& y0,
 
 // The delay-free loop: u(k) = I_mJ (v_dot_d - c e_v - q s - eps sat(s)) on the
 // true state, with the same start-up hold u(k) = 0 for k < a.
-std::vector<Vector6> delay_free_loop(const ControllerSpec& spec, const Vector3& y0, int steps, int hold) {
+std::vector<Vector6> delay_free_loop(const ControllerSpec& spec, const Vector3& y0, int steps,
+                                     int hold) {
   const Vector3 mj = inertia_diagonal(spec.model);
   Vector6 x = Vector6::Zero();
   x.head<3>() = y0;
@@ -83,16 +84,19 @@ class DelayedEqualsDelayFree : public ::testing::TestWithParam<DelayCase> {};
 
 TEST_P(DelayedEqualsDelayFree, WhateverTheObserverGain) {
   const auto [a, s] = GetParam();
-  const AgentReference ref{RampRef{0.8, -0.007, 30.0}, SineRef{1.0, 0.3, 20.0, 0.2}, StepRef{0.0, 0.2, 5.0}};
+  const AgentReference ref{RampRef{0.8, -0.007, 30.0}, SineRef{1.0, 0.3, 20.0, 0.2},
+                           StepRef{0.0, 0.2, 5.0}};
   const Vector3 y0(0.7, 2.0, 0.0942477796076938);
   const AbsModel m = make_abs_model(19.5, 0.198, 0.2);
   const Matrix63 gains[] = {kalman_gain(m, {0.02, 0.02, 0.002}, {0.001, 0.001, 0.002}),
-                            pole_placement_gain(m, {0.3, 0.6}), pole_placement_gain(m, {-0.5, 0.9})};
+                            pole_placement_gain(m, {0.3, 0.6}),
+                            pole_placement_gain(m, {-0.5, 0.9})};
   const auto reference = delay_free_loop(single_agent({a, s, 2, 3, 0}, gains[0], ref), y0, 600, a);
   for (const auto& L : gains) {
     const auto traj = delayed_loop(single_agent({a, s, 2, 3, 0}, L, ref), y0, 600);
     double worst = 0.0;
-    for (size_t k = 0; k < traj.size(); ++k) worst = std::max(worst, (traj[k] - reference[k]).cwiseAbs().maxCoeff());
+    for (size_t k = 0; k < traj.size(); ++k)
+      worst = std::max(worst, (traj[k] - reference[k]).cwiseAbs().maxCoeff());
     EXPECT_LT(worst, 1e-9) << "a=" << a << " s=" << s;
   }
 }
@@ -105,7 +109,8 @@ TEST(StepResponse, ReachesTheSurfaceAndTheBandAndObeysTheReachingConditions) {
   const AgentReference ref{StepRef{0.0, 1.0, 0.0}, StepRef{0.0, -0.5, 0.0}, StepRef{0.0, 0.3, 0.0}};
   const Vector3 y0 = Vector3::Zero();
   const AbsModel m = make_abs_model(19.5, 0.198, 0.2);
-  const auto spec = single_agent({1, 1, 2, 3, 0}, kalman_gain(m, {0.02, 0.02, 0.002}, {0.001, 0.001, 0.002}), ref);
+  const auto spec = single_agent({1, 1, 2, 3, 0},
+                                 kalman_gain(m, {0.02, 0.02, 0.002}, {0.001, 0.001, 0.002}), ref);
   const int steps = 3000;
   const auto traj = delayed_loop(spec, y0, steps);
   const double target[3] = {1.0, -0.5, 0.3};
@@ -113,7 +118,8 @@ TEST(StepResponse, ReachesTheSurfaceAndTheBandAndObeysTheReachingConditions) {
     const double c = spec.gains.c[axis], zeta = spec.gains.zeta[axis];
     std::vector<double> s(static_cast<size_t>(steps));
     for (int k = 0; k < steps; ++k) {
-      s[static_cast<size_t>(k)] = c * (traj[static_cast<size_t>(k)][axis] - target[axis]) + traj[static_cast<size_t>(k)][axis + 3];
+      s[static_cast<size_t>(k)] = c * (traj[static_cast<size_t>(k)][axis] - target[axis]) +
+                                  traj[static_cast<size_t>(k)][axis + 3];
     }
     // First step in the band, from the first applied command on (k >= a).
     int entered = -1;
@@ -123,11 +129,13 @@ TEST(StepResponse, ReachesTheSurfaceAndTheBandAndObeysTheReachingConditions) {
     ASSERT_GT(entered, 0) << "axis " << axis << " never reached the band";
     // Outside the band, the discrete reaching conditions (45) hold every step.
     for (int k = 1; k < entered; ++k) {
-      EXPECT_TRUE(reaching_conditions_hold(s[static_cast<size_t>(k)], s[static_cast<size_t>(k + 1)], zeta))
+      EXPECT_TRUE(
+          reaching_conditions_hold(s[static_cast<size_t>(k)], s[static_cast<size_t>(k + 1)], zeta))
           << "axis " << axis << " step " << k;
     }
     // Once in the band it stays there and s converges to the surface.
-    for (int k = entered; k < steps; ++k) ASSERT_LE(std::abs(s[static_cast<size_t>(k)]), zeta) << "axis " << axis << " step " << k;
+    for (int k = entered; k < steps; ++k)
+      ASSERT_LE(std::abs(s[static_cast<size_t>(k)]), zeta) << "axis " << axis << " step " << k;
     EXPECT_LT(std::abs(s.back()), 1e-9) << "axis " << axis;
     EXPECT_LT(std::abs(traj.back()[axis] - target[axis]), 1e-6) << "axis " << axis;
   }

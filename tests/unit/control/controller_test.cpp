@@ -37,7 +37,8 @@ ControllerSpec make_spec(PredictorShape shape, int neighbors, std::mt19937& rng)
   s.W_self = {1.0, 2.0, 0.5};
   s.reference = sine_reference(0.0);
   for (int j = 0; j < neighbors; ++j) {
-    s.neighbors.push_back({Vector3(30.0 - j, 20.0 + j, 0.2 + 0.1 * j), sine_reference(0.4 * (j + 1))});
+    s.neighbors.push_back(
+        {Vector3(30.0 - j, 20.0 + j, 0.2 + 0.1 * j), sine_reference(0.4 * (j + 1))});
   }
   return s;
 }
@@ -53,7 +54,8 @@ VectorX law_along_prediction(const ControllerSpec& s, long k, const std::vector<
   VectorX u(3 * sh.input_blocks());
   Vector3 sigma;
   for (int axis = 0; axis < 3; ++axis) {
-    const RefPoint r = evaluate(s.reference[static_cast<size_t>(axis)], static_cast<double>(k + sh.a) * T);
+    const RefPoint r =
+        evaluate(s.reference[static_cast<size_t>(axis)], static_cast<double>(k + sh.a) * T);
     const double s_hat = g.c[axis] * xs[0][axis] + xs[0][axis + 3];
     sigma[axis] = sat(s_hat - (g.c[axis] * r.value + r.rate), g.zeta[axis]);
   }
@@ -100,14 +102,16 @@ TEST_P(LawCase, StackedLawEqualsTheLawSteppedAlongThePrediction) {
     ctrl.set_state(x_prev, u_past);
     const long k = 17 + trial;
     ctrl.step(k, y, {});
-    const auto xs = recursive_prediction(spec.model, spec.L, spec.shape, x_prev, y, u_past, ctrl.u_hat());
+    const auto xs =
+        recursive_prediction(spec.model, spec.L, spec.shape, x_prev, y, u_past, ctrl.u_hat());
     const VectorX expected = law_along_prediction(spec, k, xs, VectorX::Zero(ctrl.u_hat().size()));
     EXPECT_TRUE(near_relative(ctrl.u_hat(), expected, 1e-11)) << "trial " << trial;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, LawCase,
-                         ::testing::Values(PredictorShape{1, 1, 2, 3, 3}, PredictorShape{0, 0, 0, 1, 0},
+                         ::testing::Values(PredictorShape{1, 1, 2, 3, 3},
+                                           PredictorShape{0, 0, 0, 1, 0},
                                            PredictorShape{3, 2, 5, 10, 1},
                                            PredictorShape{2, 1, 10, 20, 2}));
 
@@ -127,10 +131,12 @@ VectorX cost_residual(const ControllerSpec& s, long k, const Vector6& x_prev, co
       const long step = k + sh.a + t;
       for (int axis = 0; axis < 3; ++axis) {
         const double yi = xs[static_cast<size_t>(t)][axis];
-        const double ydi = evaluate(s.reference[static_cast<size_t>(axis)], static_cast<double>(step) * T).value;
+        const double ydi =
+            evaluate(s.reference[static_cast<size_t>(axis)], static_cast<double>(step) * T).value;
         const double yj = nbr[j].data[3 * (step - nbr[j].first_step) + axis];
-        const double ydj =
-            evaluate(s.neighbors[j].reference[static_cast<size_t>(axis)], static_cast<double>(step) * T).value;
+        const double ydj = evaluate(s.neighbors[j].reference[static_cast<size_t>(axis)],
+                                    static_cast<double>(step) * T)
+                               .value;
         r[row++] = std::sqrt(s.neighbors[j].W[axis]) * ((yj - ydj) - (yi - ydi));
       }
     }
@@ -173,12 +179,15 @@ TEST(Cooperation, TermEqualsBruteForceMinimumOfTheCost) {
     EXPECT_TRUE(near_relative(ctrl.cooperative_term(), c_brute, 1e-8))
         << "Nu=" << sh.Nu << " Ny=" << sh.Ny;
     // And U-hat = gamma + M C-hat is the implicit law with that C.
-    EXPECT_TRUE(near_relative(ctrl.u_hat(), implicit_law(spec, k, x_prev, y, u_past, c_brute), 1e-8));
+    EXPECT_TRUE(
+        near_relative(ctrl.u_hat(), implicit_law(spec, k, x_prev, y, u_past, c_brute), 1e-8));
     // The cost at the result is not above the cost at nearby points.
-    const double j_min = cost_residual(spec, k, x_prev, y, u_past, nbr, ctrl.cooperative_term()).squaredNorm();
+    const double j_min =
+        cost_residual(spec, k, x_prev, y, u_past, nbr, ctrl.cooperative_term()).squaredNorm();
     for (int trial = 0; trial < 5; ++trial) {
       const VectorX d = random_matrix(rng, n, 1, 1e-3);
-      EXPECT_LE(j_min, cost_residual(spec, k, x_prev, y, u_past, nbr, ctrl.cooperative_term() + d).squaredNorm());
+      EXPECT_LE(j_min, cost_residual(spec, k, x_prev, y, u_past, nbr, ctrl.cooperative_term() + d)
+                           .squaredNorm());
     }
   }
 }
@@ -211,7 +220,8 @@ TEST(Controller, LastBlockRowOfMIsIdentity) {
   const AgentController ctrl(make_spec({1, 1, 3, 3, 3}, 2, rng));
   const auto& M = ctrl.M();
   const Eigen::Index n = M.rows();
-  EXPECT_TRUE(near_relative(M.bottomRows(3).leftCols(n - 3), Eigen::MatrixXd::Zero(3, n - 3), 1e-15));
+  EXPECT_TRUE(
+      near_relative(M.bottomRows(3).leftCols(n - 3), Eigen::MatrixXd::Zero(3, n - 3), 1e-15));
   EXPECT_TRUE(near_relative(M.bottomRightCorner(3, 3), Eigen::Matrix3d::Identity(), 1e-15));
 }
 

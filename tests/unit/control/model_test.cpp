@@ -58,14 +58,15 @@ TEST(ObserverGain, PolePlacementPutsThePolesWhereAsked) {
 }
 
 TEST(Reference, DerivativesMatchFiniteDifferences) {
-  const AxisReference refs[] = {ConstantRef{1.5}, RampRef{0.8, -0.007, 430.0}, StepRef{0.0, 1.0, 2.0},
-                                SineRef{0.2, 0.7, 13.0, 0.4}};
+  const AxisReference refs[] = {ConstantRef{1.5}, RampRef{0.8, -0.007, 430.0},
+                                StepRef{0.0, 1.0, 2.0}, SineRef{0.2, 0.7, 13.0, 0.4}};
   const double h = 1e-5;
   for (const auto& r : refs) {
     for (double t : {0.3, 1.1, 7.7, 100.0}) {
       const RefPoint p = evaluate(r, t);
       EXPECT_NEAR(p.rate, (evaluate(r, t + h).value - evaluate(r, t - h).value) / (2 * h), 1e-7);
-      EXPECT_NEAR(p.acceleration, (evaluate(r, t + h).rate - evaluate(r, t - h).rate) / (2 * h), 1e-6);
+      EXPECT_NEAR(p.acceleration, (evaluate(r, t + h).rate - evaluate(r, t - h).rate) / (2 * h),
+                  1e-6);
     }
   }
 }

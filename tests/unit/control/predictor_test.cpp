@@ -63,8 +63,8 @@ TEST_P(StackedEqualsRecursion, ForRandomInputs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, StackedEqualsRecursion,
-                         ::testing::Values(Case{1, 1, 2, 3, 3},   // the paper's experiment
-                                           Case{0, 0, 0, 1, 0},   // no delay: A^-1 in E
+                         ::testing::Values(Case{1, 1, 2, 3, 3},  // the paper's experiment
+                                           Case{0, 0, 0, 1, 0},  // no delay: A^-1 in E
                                            Case{3, 3, 4, 10, 2}, Case{2, 0, 5, 10, 1},
                                            Case{0, 2, 1, 4, 5}, Case{1, 3, 10, 20, 0},
                                            Case{4, 1, 6, 3, 0}));  // N_u > N_y + cbar

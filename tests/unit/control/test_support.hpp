@@ -21,8 +21,8 @@ inline Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index rows, Eigen
 inline ::testing::AssertionResult near_relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                                 double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
-    return ::testing::AssertionFailure() << "size " << a.rows() << "x" << a.cols() << " vs "
-                                         << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure()
+           << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
   }
   const double err = (a - b).norm();
   const double scale = std::max(1.0, b.norm());

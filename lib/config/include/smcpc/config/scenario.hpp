@@ -5,6 +5,7 @@
 // renamed. Everything here is validated by load_scenario() before it is returned.
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,9 +33,23 @@ struct Timing {
   long steps() const;  ///< number of control steps in the run
 };
 
+/// QoS of one topic where it differs from transport.qos (unset: inherit).
+struct TopicQosConfig {
+  std::optional<int> depth;      ///< keep-last history depth [samples], 1..100000
+  std::optional<bool> reliable;  ///< false: best effort
+};
+
+struct QosConfig {
+  int depth = 16;           ///< keep-last history depth of every topic [samples], 1..100000
+  double heartbeat = 0.05;  ///< Fast DDS reliable-writer heartbeat period [s], > 0
+  /// Per-topic overrides by topic key: pose, prediction, command, actuation, truth, status.
+  std::map<std::string, TopicQosConfig> topics;
+};
+
 struct Transport {
   std::string vendor = "inprocess";  ///< inprocess | fastdds | cyclonedds
   int domain_id = 0;                 ///< DDS domain, 0..232
+  QosConfig qos;
 };
 
 struct Cloud {

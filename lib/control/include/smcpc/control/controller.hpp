@@ -39,9 +39,9 @@ namespace smcpc::control {
 
 /// Body-frame force box of the six-valve layout (MATH-NOTES, thrusters).
 struct ForceBox {
-  double fx = 0.5;       ///< |f_xb| [N]
-  double fy = 0.25;      ///< |f_yb| [N]
-  double torque = 0.075; ///< |f_T| [N m]
+  double fx = 0.5;        ///< |f_xb| [N]
+  double fy = 0.25;       ///< |f_yb| [N]
+  double torque = 0.075;  ///< |f_T| [N m]
 };
 
 struct NeighborSpec {
@@ -73,8 +73,8 @@ struct NeighborPrediction {
 
 enum class StepStatus {
   ok,
-  cooperation_waiting,     ///< a neighbour's first prediction has not arrived: C-hat = 0
-  neighbor_rows_missing,   ///< a prediction lacks rows this step needs: C-hat = 0
+  cooperation_waiting,    ///< a neighbour's first prediction has not arrived: C-hat = 0
+  neighbor_rows_missing,  ///< a prediction lacks rows this step needs: C-hat = 0
 };
 
 /// How sat() is evaluated; the two linear modes exist for the stability
@@ -93,8 +93,7 @@ class AgentController {
 
   /// One control step at step k with the measurement y(k-s) and one entry per
   /// neighbour (in ControllerSpec::neighbors order).
-  StepStatus step(long k, const Vector3& y_measured,
-                  std::span<const NeighborPrediction> neighbors);
+  StepStatus step(long k, const Vector3& y_measured, std::span<const NeighborPrediction> neighbors);
 
   // Results of the last step.
   long apply_step() const { return last_k_ + spec_.shape.a; }  ///< step of u-hat(k+a)

@@ -17,10 +17,10 @@
 namespace smcpc::control {
 
 struct LoopAgent {
-  ControllerSpec spec;  ///< the controller as configured (references are ignored)
-  AbsModel plant;       ///< the true plant
-  int a = 0;            ///< real actuator delay [steps]
-  int s = 0;            ///< real sensor delay [steps]
+  ControllerSpec spec;         ///< the controller as configured (references are ignored)
+  AbsModel plant;              ///< the true plant
+  int a = 0;                   ///< real actuator delay [steps]
+  int s = 0;                   ///< real sensor delay [steps]
   std::vector<int> neighbors;  ///< indices of the agents whose predictions this one reads
   std::vector<int> c;          ///< c_ij [steps], one per neighbour
 };

@@ -58,8 +58,8 @@ StackedPredictor build_stacked_predictor(const AbsModel& model, const Matrix63& 
                                          const Vector3& surface_slope, PredictorShape shape);
 
 /// The recursion (21)-(28): returns x-hat(k+a+p|k-s) for
-/// p = 0 ... max(N_y+cbar, N_u), oldest first. x_prev = x-hat(k-s|k-s-1), y = y(k-s), u_past = U(k-s) and
-/// u_hat = U-hat, both newest first as above.
+/// p = 0 ... max(N_y+cbar, N_u), oldest first. x_prev = x-hat(k-s|k-s-1), y = y(k-s), u_past =
+/// U(k-s) and u_hat = U-hat, both newest first as above.
 std::vector<Vector6> recursive_prediction(const AbsModel& model, const Matrix63& L,
                                           const PredictorShape& shape, const Vector6& x_prev,
                                           const Vector3& y, const VectorX& u_past,

@@ -23,7 +23,9 @@ inline double sat(double s, double zeta) {
 
 /// The narrowest band in which the discrete reaching law (6) does not flip
 /// sign every step: zeta = eps T / (1 - q T) (MATH-NOTES default).
-inline double default_zeta(double q, double eps, double T) { return eps * T / (1.0 - q * T); }
+inline double default_zeta(double q, double eps, double T) {
+  return eps * T / (1.0 - q * T);
+}
 
 /// Per-axis tuning of the sliding-mode law.
 struct SlidingModeGains {
@@ -35,9 +37,9 @@ struct SlidingModeGains {
 
 /// Tracking errors and desired acceleration at one instant, per axis.
 struct TrackingPoint {
-  Vector3 e;      ///< y - y_d
-  Vector3 e_v;    ///< v - v_d
-  Vector3 a_d;    ///< v_dot_d
+  Vector3 e;    ///< y - y_d
+  Vector3 e_v;  ///< v - v_d
+  Vector3 a_d;  ///< v_dot_d
 };
 
 /// s = c e + e_v per axis (eqs 8, 14, 15).

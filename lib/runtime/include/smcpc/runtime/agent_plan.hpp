@@ -14,13 +14,14 @@
 namespace smcpc::runtime {
 
 struct NeighborLinkPlan {
-  int agent = 0;             ///< neighbour index j
-  int delay = 0;             ///< c_ij [steps]
-  bool same_cloud = false;   ///< c_ij came from d (intra-cloud) rather than n
+  int agent = 0;            ///< neighbour index j
+  int delay = 0;            ///< c_ij [steps]
+  bool same_cloud = false;  ///< c_ij came from d (intra-cloud) rather than n
 };
 
 struct AgentPlan {
   int index = 0;
+  int paper_cbar = 0;  ///< what eq. 26 gives; controller.shape.cbar may be larger
   std::string name;
   int a = 0;  ///< real actuator delay [steps]
   int s = 0;  ///< real sensor delay [steps]
@@ -30,7 +31,11 @@ struct AgentPlan {
   control::Vector3 initial;  ///< x, y, phi at rest before t = 0
 };
 
-/// cbar_i = abar_i - a_i + c_i (eq. 26), raised where needed so that every
+/// The paper's cbar_i = abar_i - a_i + c_i (eq. 26) over i's own neighbours,
+/// with the delays the controllers compensate; 0 without neighbours.
+int paper_cbar(const config::Scenario& scenario, int agent);
+
+/// paper_cbar, raised where needed so that every
 /// agent that reads i's prediction finds all the rows it looks up, and never
 /// below zero. Uses the delays the controllers compensate.
 int prediction_extension(const config::Scenario& scenario, int agent);

@@ -27,7 +27,9 @@ struct Trajectory {
   Step steps = 0;
   std::vector<TrajectoryRow> rows;  ///< index step * agents.size() + agent
 
-  TrajectoryRow& at(Step k, std::size_t agent) { return rows[static_cast<size_t>(k) * agents.size() + agent]; }
+  TrajectoryRow& at(Step k, std::size_t agent) {
+    return rows[static_cast<size_t>(k) * agents.size() + agent];
+  }
   const TrajectoryRow& at(Step k, std::size_t agent) const {
     return rows[static_cast<size_t>(k) * agents.size() + agent];
   }

@@ -19,7 +19,9 @@ class InProcessBus final : public runtime::Bus {
   void publish(const runtime::TruthSample& s) override { deliver(truth_, s); }
   void publish(const runtime::StatusSample& s) override { deliver(status_, s); }
 
-  void subscribe(runtime::Handler<runtime::PoseSample> h) override { pose_.push_back(std::move(h)); }
+  void subscribe(runtime::Handler<runtime::PoseSample> h) override {
+    pose_.push_back(std::move(h));
+  }
   void subscribe(runtime::Handler<runtime::PredictionSample> h) override {
     prediction_.push_back(std::move(h));
   }
@@ -29,7 +31,9 @@ class InProcessBus final : public runtime::Bus {
   void subscribe(runtime::Handler<runtime::ActuationSample> h) override {
     actuation_.push_back(std::move(h));
   }
-  void subscribe(runtime::Handler<runtime::TruthSample> h) override { truth_.push_back(std::move(h)); }
+  void subscribe(runtime::Handler<runtime::TruthSample> h) override {
+    truth_.push_back(std::move(h));
+  }
   void subscribe(runtime::Handler<runtime::StatusSample> h) override {
     status_.push_back(std::move(h));
   }

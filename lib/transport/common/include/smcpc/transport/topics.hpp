@@ -1,0 +1,45 @@
+#pragma once
+// Topic naming and per-topic QoS, once for every DDS backend.
+//
+// Naming scheme: one DDS topic per sample type, "smcpc_<type>", carrying
+// every agent (samples are keyed by agent, so discovery does not grow with
+// the number of agents). Type names on the wire are "smcpc::msg::<Type>",
+// which both fastddsgen and idlc produce from the IDL modules.
+
+#include <array>
+#include <string_view>
+
+namespace smcpc::transport {
+
+enum class Topic { pose, prediction, command, actuation, truth, status };
+
+inline constexpr std::array<Topic, 6> kAllTopics{
+    Topic::pose, Topic::prediction, Topic::command, Topic::actuation, Topic::truth, Topic::status};
+
+/// The DDS topic name, e.g. "smcpc_pose".
+std::string_view topic_name(Topic t);
+/// The short name used in configuration and logs, e.g. "pose".
+std::string_view topic_key(Topic t);
+
+/// QoS of one topic. Reliable, volatile, keep-last by default; the status
+/// topic also carries a deadline and an automatic liveliness lease.
+struct TopicQos {
+  bool reliable = true;
+  int depth = 16;             ///< keep-last history depth [samples], >= 1
+  double deadline_s = 0.0;    ///< 0: none; else the longest gap between samples of a key [s]
+  double liveliness_s = 0.0;  ///< 0: none; else the automatic liveliness lease [s]
+};
+
+struct QosPolicy {
+  std::array<TopicQos, kAllTopics.size()> topics{};
+  double heartbeat_s = 0.05;  ///< Fast DDS reliable-writer heartbeat period [s]
+
+  TopicQos& operator[](Topic t) { return topics[static_cast<size_t>(t)]; }
+  const TopicQos& operator[](Topic t) const { return topics[static_cast<size_t>(t)]; }
+
+  /// Reliable, volatile, keep-last `depth` everywhere; status with a 1 s
+  /// deadline and a 2 s liveliness lease.
+  static QosPolicy defaults(int depth = 16);
+};
+
+}  // namespace smcpc::transport

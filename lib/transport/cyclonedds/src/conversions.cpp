@@ -1,0 +1,150 @@
+#include "conversions.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace smcpc::transport::cyclonedds {
+namespace {
+
+dds_sequence_double borrow(const std::vector<double>& v) {
+  dds_sequence_double seq{};
+  // Cyclone's sequence is not const-correct; dds_write only reads it.
+  seq._buffer = const_cast<double*>(v.data());
+  seq._length = static_cast<std::uint32_t>(v.size());
+  seq._maximum = seq._length;
+  seq._release = false;  // not Cyclone's to free
+  return seq;
+}
+
+std::vector<double> copy(const dds_sequence_double& seq) {
+  if (seq._length == 0 || seq._buffer == nullptr) return {};
+  return std::vector<double>(seq._buffer, seq._buffer + seq._length);
+}
+
+}  // namespace
+
+smcpc_msg_PoseSample to_wire(const runtime::PoseSample& s) {
+  smcpc_msg_PoseSample w{};
+  w.agent = s.agent;
+  w.step = s.step;
+  w.x = s.x;
+  w.y = s.y;
+  w.phi = s.phi;
+  return w;
+}
+
+smcpc_msg_PredictionSample to_wire(const runtime::PredictionSample& s) {
+  smcpc_msg_PredictionSample w{};
+  w.agent = s.agent;
+  w.step = s.step;
+  w.first_step = s.first_step;
+  w.rows = borrow(s.rows);
+  return w;
+}
+
+smcpc_msg_CommandSample to_wire(const runtime::CommandSample& s) {
+  smcpc_msg_CommandSample w{};
+  w.agent = s.agent;
+  w.step = s.step;
+  w.inputs = borrow(s.inputs);
+  return w;
+}
+
+smcpc_msg_ActuationSample to_wire(const runtime::ActuationSample& s) {
+  smcpc_msg_ActuationSample w{};
+  w.agent = s.agent;
+  w.step = s.step;
+  w.fx = s.fx;
+  w.fy = s.fy;
+  w.torque = s.torque;
+  return w;
+}
+
+smcpc_msg_TruthSample to_wire(const runtime::TruthSample& s) {
+  static_assert(sizeof(smcpc_msg_TruthSample::state) / sizeof(double) == 6);
+  static_assert(sizeof(smcpc_msg_TruthSample::input) / sizeof(double) == 3);
+  smcpc_msg_TruthSample w{};
+  w.agent = s.agent;
+  w.step = s.step;
+  std::copy(s.state.begin(), s.state.end(), w.state);
+  std::copy(s.input.begin(), s.input.end(), w.input);
+  return w;
+}
+
+smcpc_msg_StatusSample to_wire(const runtime::StatusSample& s) {
+  smcpc_msg_StatusSample w{};
+  // string<128> is char[129]: at most 128 characters and always a NUL.
+  const std::size_t n = std::min(s.process.size(), sizeof(w.process) - 1);
+  std::memcpy(w.process, s.process.data(), n);
+  w.process[n] = '\0';
+  w.step = s.step;
+  w.state = static_cast<std::uint8_t>(s.state);
+  w.deadline_misses = s.deadline_misses;
+  w.late_samples = s.late_samples;
+  w.dropped_samples = s.dropped_samples;
+  w.latency_s = s.latency_s;
+  return w;
+}
+
+runtime::PoseSample from_wire(const smcpc_msg_PoseSample& w) {
+  runtime::PoseSample s;
+  s.agent = w.agent;
+  s.step = w.step;
+  s.x = w.x;
+  s.y = w.y;
+  s.phi = w.phi;
+  return s;
+}
+
+runtime::PredictionSample from_wire(const smcpc_msg_PredictionSample& w) {
+  runtime::PredictionSample s;
+  s.agent = w.agent;
+  s.step = w.step;
+  s.first_step = w.first_step;
+  s.rows = copy(w.rows);
+  return s;
+}
+
+runtime::CommandSample from_wire(const smcpc_msg_CommandSample& w) {
+  runtime::CommandSample s;
+  s.agent = w.agent;
+  s.step = w.step;
+  s.inputs = copy(w.inputs);
+  return s;
+}
+
+runtime::ActuationSample from_wire(const smcpc_msg_ActuationSample& w) {
+  runtime::ActuationSample s;
+  s.agent = w.agent;
+  s.step = w.step;
+  s.fx = w.fx;
+  s.fy = w.fy;
+  s.torque = w.torque;
+  return s;
+}
+
+runtime::TruthSample from_wire(const smcpc_msg_TruthSample& w) {
+  runtime::TruthSample s;
+  s.agent = w.agent;
+  s.step = w.step;
+  std::copy(std::begin(w.state), std::end(w.state), s.state.begin());
+  std::copy(std::begin(w.input), std::end(w.input), s.input.begin());
+  return s;
+}
+
+runtime::StatusSample from_wire(const smcpc_msg_StatusSample& w) {
+  runtime::StatusSample s;
+  // Bounded even if a peer sent no terminating NUL.
+  s.process.assign(w.process, strnlen(w.process, sizeof(w.process)));
+  s.step = w.step;
+  // Any byte is a valid value of the uint8_t-based enum; unknown states are
+  // passed on as they came.
+  s.state = static_cast<runtime::StatusSample::State>(w.state);
+  s.deadline_misses = w.deadline_misses;
+  s.late_samples = w.late_samples;
+  s.dropped_samples = w.dropped_samples;
+  s.latency_s = w.latency_s;
+  return s;
+}
+
+}  // namespace smcpc::transport::cyclonedds

@@ -1,0 +1,131 @@
+// CycloneDdsBus: construction, writers, matching and shutdown. Readers and
+// the delivery thread are in readers.cpp.
+#include "smcpc/transport/cyclonedds_bus.hpp"
+
+#include <string>
+#include <type_traits>
+
+#include "callbacks.hpp"
+#include "conversions.hpp"
+#include "log.hpp"
+#include "participant.hpp"
+#include "qos.hpp"
+#include "rate_limiter.hpp"
+
+namespace smcpc::transport {
+
+static_assert(std::is_same_v<dds_entity_t, std::int32_t>,
+              "cyclonedds_bus.hpp stores dds_entity_t as std::int32_t");
+
+using cyclonedds::index;
+
+std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options) {
+  return std::make_unique<CycloneDdsBus>(options);
+}
+
+CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)
+    : DdsBus("cyclonedds", options),
+      participant_(
+          std::make_unique<cyclonedds::Participant>(options.domain_id, options.loopback_only)),
+      write_failure_log_(std::make_unique<cyclonedds::RateLimiter>()),
+      delivery_error_log_(std::make_unique<cyclonedds::RateLimiter>()),
+      qos_log_(std::make_unique<cyclonedds::RateLimiter>()) {
+  create_writer<runtime::PoseSample>(options);
+  create_writer<runtime::PredictionSample>(options);
+  create_writer<runtime::CommandSample>(options);
+  create_writer<runtime::ActuationSample>(options);
+  create_writer<runtime::TruthSample>(options);
+  create_writer<runtime::StatusSample>(options);
+  // Attached to itself so that the destructor can wake the delivery thread.
+  waitset_ = cyclonedds::check(dds_create_waitset(participant_->handle()),
+                               "cyclonedds: cannot create a waitset");
+  cyclonedds::check(dds_waitset_attach(waitset_, waitset_, kWakeUp),
+                    "cyclonedds: cannot attach the waitset to itself");
+}
+
+CycloneDdsBus::~CycloneDdsBus() {
+  // Stop delivery first, so that no handler runs on a half-destroyed object,
+  // then delete the participant with everything in it (Cyclone waits for
+  // listener callbacks in progress), then release the domain.
+  closing_.store(true, std::memory_order_release);
+  if (delivery_.joinable()) {
+    dds_waitset_set_trigger(waitset_, true);
+    delivery_.join();
+  }
+  participant_->close();
+}
+
+template <typename T>
+void CycloneDdsBus::create_writer(const DdsOptions& options) {
+  using Traits = cyclonedds::WireTraits<T>;
+  const Topic t = Traits::topic;
+  const auto qos = cyclonedds::make_qos(t, options.qos[t]);
+  const std::string name(topic_name(t));
+  topics_[index(t)] =
+      cyclonedds::check(dds_create_topic(participant_->handle(), Traits::descriptor(), name.c_str(),
+                                         qos.get(), nullptr),
+                        cyclonedds::cannot("create topic", t));
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_offered_incompatible_qos(listener, &Callbacks::offered_incompatible_qos<T>);
+  const dds_entity_t writer =
+      dds_create_writer(participant_->handle(), topics_[index(t)], qos.get(), listener);
+  dds_delete_listener(listener);  // the writer keeps a copy
+  writers_[index(t)] = cyclonedds::check(writer, cyclonedds::cannot("create the writer of", t));
+}
+
+template <typename T>
+void CycloneDdsBus::write_sample(const T& sample) {
+  const Topic t = cyclonedds::WireTraits<T>::topic;
+  const auto wire = cyclonedds::to_wire(sample);
+  const dds_return_t rc = dds_write(writers_[index(t)], &wire);
+  if (rc < 0) note_write_failure(t, rc);
+}
+
+void CycloneDdsBus::note_write_failure(Topic topic, std::int32_t rc) {
+  if (const auto n = write_failure_log_->tick()) {
+    cyclonedds::logger()->warn("cyclonedds: {} write(s) failed, latest on '{}': {} ({} in all)", n,
+                               topic_name(topic), dds_strretcode(rc), write_failure_log_->total());
+  }
+}
+
+std::uint64_t CycloneDdsBus::write_failures() const {
+  return write_failure_log_->total();
+}
+
+void CycloneDdsBus::write(const runtime::PoseSample& s) {
+  write_sample(s);
+}
+void CycloneDdsBus::write(const runtime::PredictionSample& s) {
+  write_sample(s);
+}
+void CycloneDdsBus::write(const runtime::CommandSample& s) {
+  write_sample(s);
+}
+void CycloneDdsBus::write(const runtime::ActuationSample& s) {
+  write_sample(s);
+}
+void CycloneDdsBus::write(const runtime::TruthSample& s) {
+  write_sample(s);
+}
+void CycloneDdsBus::write(const runtime::StatusSample& s) {
+  write_sample(s);
+}
+
+// current_count includes this bus's own endpoint of the other kind when it
+// has one (its reader of a topic matches its own writer): the DdsBus
+// contract counts every match, as the Fast DDS backend does.
+int CycloneDdsBus::matched_readers(Topic topic) const {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writers_[index(topic)], &st) < 0) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+int CycloneDdsBus::matched_writers(Topic topic) const {
+  const dds_entity_t reader = readers_[index(topic)].load(std::memory_order_acquire);
+  if (reader <= 0) return 0;
+  dds_subscription_matched_status_t st{};
+  if (dds_get_subscription_matched_status(reader, &st) < 0) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+}  // namespace smcpc::transport

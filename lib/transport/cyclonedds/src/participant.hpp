@@ -1,0 +1,40 @@
+#pragma once
+// The participant of one bus, confined to loopback unless the user brought
+// their own Cyclone configuration, and the error helpers every source uses.
+
+#include <dds/dds.h>
+
+#include <string>
+
+namespace smcpc::transport::cyclonedds {
+
+/// "<what>: <Cyclone's text for rc>".
+std::string error_text(const std::string& what, dds_return_t rc);
+/// Returns rc (an entity handle or a status) when it is >= 0, else throws
+/// std::runtime_error with error_text(what, rc).
+dds_return_t check(dds_return_t rc, const std::string& what);
+
+/// A DomainParticipant. With `loopback_only` and no CYCLONEDDS_URI in the
+/// environment, its domain is created explicitly from the shipped loopback
+/// configuration; that domain is shared by every Participant of the same id
+/// in this process and deleted with the last of them.
+class Participant {
+ public:
+  /// Throws std::invalid_argument for a domain id outside 0..232.
+  Participant(int domain_id, bool loopback_only);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  dds_entity_t handle() const { return participant_; }
+  /// Deletes the participant and everything in it (Cyclone waits for running
+  /// listener callbacks), then releases the domain. Idempotent.
+  void close();
+
+ private:
+  int domain_id_;
+  bool holds_domain_ = false;
+  dds_entity_t participant_ = 0;
+};
+
+}  // namespace smcpc::transport::cyclonedds

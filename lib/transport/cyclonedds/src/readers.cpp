@@ -1,0 +1,241 @@
+// CycloneDdsBus: readers and the delivery thread.
+//
+// Why a thread of our own rather than a data-available listener: Cyclone
+// delivers to a reader of the same process synchronously inside dds_write and
+// calls its listener right there, so a slow or blocked handler would stall
+// the publisher (two buses of one process, as in the contract tests, or a
+// process subscribing to what it publishes). A waitset over read conditions
+// leaves dds_write with a cheap trigger, and the keep-last history bounds
+// what piles up meanwhile.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "callbacks.hpp"
+#include "conversions.hpp"
+#include "log.hpp"
+#include "participant.hpp"
+#include "qos.hpp"
+#include "rate_limiter.hpp"
+#include "smcpc/transport/cyclonedds_bus.hpp"
+
+namespace smcpc::transport {
+
+using cyclonedds::index;
+
+namespace {
+
+// Samples per dds_take, and at most this many taken before delivering (a
+// flood cannot keep the thread taking forever).
+constexpr std::size_t kTakeBatch = 16;
+constexpr std::size_t kMaxRound = 1024;
+
+// Returns a loan even when converting a sample throws (std::bad_alloc).
+class Loan {
+ public:
+  Loan(dds_entity_t reader, void** buf, dds_return_t n) : reader_(reader), buf_(buf), n_(n) {}
+  ~Loan() {
+    if (n_ > 0) dds_return_loan(reader_, buf_, n_);
+  }
+  Loan(const Loan&) = delete;
+  Loan& operator=(const Loan&) = delete;
+
+ private:
+  dds_entity_t reader_;
+  void** buf_;
+  dds_return_t n_;
+};
+
+template <typename T>
+struct Pending {
+  dds_time_t order;  // source timestamp, made non-decreasing per instance
+  T sample;
+};
+
+// dds_take returns samples instance by instance (agent by agent), not in
+// the order they were written. Put them back in write order by source
+// timestamp, but never reorder within an instance (DDS's own guarantee):
+// each instance's key is first raised to its running maximum, so a clock
+// stepping back cannot swap two samples of one agent.
+template <typename T>
+void restore_write_order(std::vector<Pending<T>>& pending,
+                         const std::vector<dds_instance_handle_t>& instances) {
+  if (pending.size() < 2) return;  // the usual case: one sample per wake-up
+  std::unordered_map<dds_instance_handle_t, dds_time_t> newest;
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    auto [it, first] = newest.try_emplace(instances[i], pending[i].order);
+    if (!first) it->second = pending[i].order = std::max(it->second, pending[i].order);
+  }
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const Pending<T>& a, const Pending<T>& b) { return a.order < b.order; });
+}
+
+}  // namespace
+
+void CycloneDdsBus::open_reader(Topic topic) {
+  switch (topic) {
+    case Topic::pose:
+      create_reader<runtime::PoseSample>();
+      break;
+    case Topic::prediction:
+      create_reader<runtime::PredictionSample>();
+      break;
+    case Topic::command:
+      create_reader<runtime::CommandSample>();
+      break;
+    case Topic::actuation:
+      create_reader<runtime::ActuationSample>();
+      break;
+    case Topic::truth:
+      create_reader<runtime::TruthSample>();
+      break;
+    case Topic::status:
+      create_reader<runtime::StatusSample>();
+      break;
+  }
+  start_delivery();
+}
+
+template <typename T>
+void CycloneDdsBus::create_reader() {
+  const Topic t = cyclonedds::WireTraits<T>::topic;
+  const auto qos = cyclonedds::make_qos(t, options().qos[t]);
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_requested_incompatible_qos(listener, &Callbacks::requested_incompatible_qos<T>);
+  const dds_entity_t reader =
+      dds_create_reader(participant_->handle(), topics_[index(t)], qos.get(), listener);
+  dds_delete_listener(listener);  // the reader keeps a copy
+  cyclonedds::check(reader, cyclonedds::cannot("create the reader of", t));
+  // Triggered while the reader holds any sample, so no wake-up is lost.
+  const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
+  const dds_return_t rc =
+      condition < 0 ? condition
+                    : dds_waitset_attach(waitset_, condition, static_cast<dds_attach_t>(t));
+  if (rc < 0) {
+    dds_delete(reader);  // and its condition
+    throw std::runtime_error(
+        cyclonedds::error_text(cyclonedds::cannot("watch the reader of", t), rc));
+  }
+  readers_[index(t)].store(reader, std::memory_order_release);
+}
+
+void CycloneDdsBus::start_delivery() {
+  std::lock_guard<std::mutex> lock(delivery_mutex_);
+  if (!delivery_.joinable()) delivery_ = std::thread([this] { run_delivery(); });
+}
+
+void CycloneDdsBus::run_delivery() {
+  std::array<dds_attach_t, kAllTopics.size() + 1> triggered{};
+  while (!closing_.load(std::memory_order_acquire)) {
+    // No timeout needed: the destructor wakes the waitset through its trigger.
+    const dds_return_t n =
+        dds_waitset_wait(waitset_, triggered.data(), triggered.size(), DDS_INFINITY);
+    if (n < 0) {
+      if (closing_.load(std::memory_order_acquire)) return;
+      if (delivery_error_log_->tick() != 0) {
+        cyclonedds::logger()->error("{}", cyclonedds::error_text("cyclonedds: waitset", n));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // no hot loop
+      continue;
+    }
+    const auto count = std::min(static_cast<std::size_t>(n), triggered.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      if (triggered[i] == kWakeUp || closing_.load(std::memory_order_acquire)) continue;
+      drain(static_cast<Topic>(triggered[i]));
+    }
+  }
+}
+
+void CycloneDdsBus::drain(Topic topic) {
+  const dds_entity_t reader = readers_[index(topic)].load(std::memory_order_acquire);
+  if (reader <= 0) return;
+  try {
+    switch (topic) {
+      case Topic::pose:
+        drain<runtime::PoseSample>(reader);
+        break;
+      case Topic::prediction:
+        drain<runtime::PredictionSample>(reader);
+        break;
+      case Topic::command:
+        drain<runtime::CommandSample>(reader);
+        break;
+      case Topic::actuation:
+        drain<runtime::ActuationSample>(reader);
+        break;
+      case Topic::truth:
+        drain<runtime::TruthSample>(reader);
+        break;
+      case Topic::status:
+        drain<runtime::StatusSample>(reader);
+        break;
+    }
+  } catch (const std::exception& e) {
+    if (const auto n = delivery_error_log_->tick()) {
+      cyclonedds::logger()->error("cyclonedds: delivery on '{}' failed {} time(s): {}",
+                                  topic_name(topic), n, e.what());
+    }
+    // The read condition stays triggered while samples remain: no hot loop.
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+template <typename T>
+void CycloneDdsBus::drain(Entity reader) {
+  using Wire = typename cyclonedds::WireTraits<T>::Wire;
+  const Topic t = cyclonedds::WireTraits<T>::topic;
+  std::vector<Pending<T>> pending;
+  std::vector<dds_instance_handle_t> instances;
+  bool empty = false;
+  while (!empty) {
+    pending.clear();
+    instances.clear();
+    while (pending.size() < kMaxRound) {
+      void* buf[kTakeBatch] = {};  // buf[0] == NULL: Cyclone lends its samples
+      dds_sample_info_t info[kTakeBatch];
+      const dds_return_t n = dds_take(reader, buf, info, kTakeBatch, kTakeBatch);
+      if (n < 0) {
+        if (closing_.load(std::memory_order_acquire)) return;
+        throw std::runtime_error(cyclonedds::error_text("dds_take", n));
+      }
+      if (n == 0) {
+        empty = true;
+        break;
+      }
+      // Convert (copying the sequences) before the loan goes back; no
+      // handler runs while it is out.
+      const Loan loan(reader, buf, n);
+      for (dds_return_t i = 0; i < n; ++i) {
+        // Invalid data: dispose/unregister notices (e.g. a deleted writer).
+        if (!info[i].valid_data) continue;
+        pending.push_back(
+            {info[i].source_timestamp, cyclonedds::from_wire(*static_cast<const Wire*>(buf[i]))});
+        instances.push_back(info[i].instance_handle);
+      }
+    }
+    restore_write_order(pending, instances);
+    for (const auto& p : pending) {
+      // One failing handler must not cost the rest of the round.
+      try {
+        deliver(p.sample);
+      } catch (const std::exception& e) {
+        if (const auto k = delivery_error_log_->tick()) {
+          cyclonedds::logger()->error("cyclonedds: a handler of '{}' threw {} time(s): {}",
+                                      topic_name(t), k, e.what());
+        }
+      } catch (...) {
+        if (const auto k = delivery_error_log_->tick()) {
+          cyclonedds::logger()->error("cyclonedds: a handler of '{}' threw {} time(s)",
+                                      topic_name(t), k);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace smcpc::transport

@@ -1,0 +1,104 @@
+#include "conversions.hpp"
+
+#include <algorithm>
+
+namespace smcpc::transport::fastdds {
+
+// The StatusSample.process bound of the IDL (string<128>).
+constexpr std::size_t kProcessBound = 128;
+
+void to_wire(const runtime::PoseSample& in, msg::PoseSample& out) {
+  out.agent(in.agent);
+  out.step(in.step);
+  out.x(in.x);
+  out.y(in.y);
+  out.phi(in.phi);
+}
+
+void to_wire(const runtime::PredictionSample& in, msg::PredictionSample& out) {
+  out.agent(in.agent);
+  out.step(in.step);
+  out.first_step(in.first_step);
+  out.rows() = in.rows;
+}
+
+void to_wire(const runtime::CommandSample& in, msg::CommandSample& out) {
+  out.agent(in.agent);
+  out.step(in.step);
+  out.inputs() = in.inputs;
+}
+
+void to_wire(const runtime::ActuationSample& in, msg::ActuationSample& out) {
+  out.agent(in.agent);
+  out.step(in.step);
+  out.fx(in.fx);
+  out.fy(in.fy);
+  out.torque(in.torque);
+}
+
+void to_wire(const runtime::TruthSample& in, msg::TruthSample& out) {
+  out.agent(in.agent);
+  out.step(in.step);
+  std::copy(in.state.begin(), in.state.end(), out.state().begin());
+  std::copy(in.input.begin(), in.input.end(), out.input().begin());
+}
+
+void to_wire(const runtime::StatusSample& in, msg::StatusSample& out) {
+  out.process(in.process.substr(0, kProcessBound));
+  out.step(in.step);
+  out.state(static_cast<uint8_t>(in.state));
+  out.deadline_misses(in.deadline_misses);
+  out.late_samples(in.late_samples);
+  out.dropped_samples(in.dropped_samples);
+  out.latency_s(in.latency_s);
+}
+
+void from_wire(const msg::PoseSample& in, runtime::PoseSample& out) {
+  out.agent = in.agent();
+  out.step = in.step();
+  out.x = in.x();
+  out.y = in.y();
+  out.phi = in.phi();
+}
+
+void from_wire(const msg::PredictionSample& in, runtime::PredictionSample& out) {
+  out.agent = in.agent();
+  out.step = in.step();
+  out.first_step = in.first_step();
+  out.rows = in.rows();
+}
+
+void from_wire(const msg::CommandSample& in, runtime::CommandSample& out) {
+  out.agent = in.agent();
+  out.step = in.step();
+  out.inputs = in.inputs();
+}
+
+void from_wire(const msg::ActuationSample& in, runtime::ActuationSample& out) {
+  out.agent = in.agent();
+  out.step = in.step();
+  out.fx = in.fx();
+  out.fy = in.fy();
+  out.torque = in.torque();
+}
+
+void from_wire(const msg::TruthSample& in, runtime::TruthSample& out) {
+  out.agent = in.agent();
+  out.step = in.step();
+  std::copy(in.state().begin(), in.state().end(), out.state.begin());
+  std::copy(in.input().begin(), in.input().end(), out.input.begin());
+}
+
+void from_wire(const msg::StatusSample& in, runtime::StatusSample& out) {
+  out.process = in.process();
+  out.step = in.step();
+  // Unknown states from a newer peer read as failed rather than being trusted.
+  out.state = in.state() <= 3 ? static_cast<runtime::StatusSample::State>(in.state())
+                              : runtime::StatusSample::State::failed;
+  out.deadline_misses = in.deadline_misses();
+  out.late_samples = in.late_samples();
+  out.dropped_samples = in.dropped_samples();
+  out.latency_s = in.latency_s();
+}
+
+}  // namespace smcpc::transport::fastdds

@@ -1,0 +1,357 @@
+#include "smcpc/transport/fastdds_bus.hpp"
+
+#include <spdlog/spdlog.h>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "ActuationSamplePubSubTypes.h"
+#include "CommandSamplePubSubTypes.h"
+#include "PoseSamplePubSubTypes.h"
+#include "PredictionSamplePubSubTypes.h"
+#include "StatusSamplePubSubTypes.h"
+#include "TruthSamplePubSubTypes.h"
+#include "conversions.hpp"
+#include "participant.hpp"
+
+namespace smcpc::transport {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Duration_t seconds(double s) {
+  return Duration_t(static_cast<long double>(s));
+}
+
+// Keyed topics: the default max_instances (10) would refuse an 11th agent.
+constexpr int32_t kMaxInstances = 4096;
+
+template <typename Q>
+void apply_qos(Q& q, const TopicQos& t) {
+  q.reliability().kind =
+      t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().max_blocking_time = seconds(0.1);
+  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = t.depth;
+  q.resource_limits().max_instances = kMaxInstances;
+  q.resource_limits().max_samples_per_instance = t.depth;
+  q.resource_limits().max_samples = kMaxInstances * t.depth;
+  if (t.deadline_s > 0) q.deadline().period = seconds(t.deadline_s);
+  if (t.liveliness_s > 0) {
+    q.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = seconds(t.liveliness_s);
+    // Fast DDS refuses a finite lease with the default (infinite) announcement period.
+    q.liveliness().announcement_period = seconds(t.liveliness_s / 3.0);
+  }
+  // No data sharing: nothing in /dev/shm, the same path as to other vendors.
+  q.data_sharing().off();
+}
+
+// Takes every available sample of one reader, converts it and hands it to
+// `sink`. Runs on the bus's delivery thread only.
+template <typename Wire, typename Domain>
+class Drain {
+ public:
+  explicit Drain(std::function<void(const Domain&)> sink) : sink_(std::move(sink)) {}
+  void operator()(dds::DataReader* reader) {
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&wire_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;  // dispose / unregister notifications
+      fastdds::from_wire(wire_, domain_);
+      sink_(domain_);
+    }
+  }
+
+ private:
+  std::function<void(const Domain&)> sink_;
+  Wire wire_;  // reused: its sequences keep their capacity
+  Domain domain_;
+};
+
+// Listener delivery: drains on Fast DDS's receive thread.
+class DrainListener final : public dds::DataReaderListener {
+ public:
+  explicit DrainListener(std::function<void(dds::DataReader*)> drain) : drain_(std::move(drain)) {}
+  void on_data_available(dds::DataReader* reader) override { drain_(reader); }
+
+ private:
+  std::function<void(dds::DataReader*)> drain_;
+};
+
+// One topic with its writer and (once subscribed) its reader.
+template <typename Wire, typename PubSub, typename Domain>
+struct Endpoint {
+  dds::Topic* topic = nullptr;
+  dds::DataWriter* writer = nullptr;
+  dds::DataReader* reader = nullptr;
+  std::unique_ptr<DrainListener> listener;
+};
+
+class FastDdsBus final : public DdsBus {
+ public:
+  explicit FastDdsBus(const DdsOptions& options) : DdsBus("fastdds", options) {
+    if (options.domain_id < 0 || options.domain_id > 232) {
+      throw std::invalid_argument("fastdds: domain_id " + std::to_string(options.domain_id) +
+                                  " is outside 0..232");
+    }
+    participant_ = fastdds::create_participant(options.domain_id, options.loopback_only);
+    try {
+      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+      if (publisher_ == nullptr || subscriber_ == nullptr) fail("publisher/subscriber");
+      open(Topic::pose, pose_);
+      open(Topic::prediction, prediction_);
+      open(Topic::command, command_);
+      open(Topic::actuation, actuation_);
+      open(Topic::truth, truth_);
+      open(Topic::status, status_);
+      waitset_.attach_condition(wake_);
+    } catch (...) {
+      shutdown();
+      throw;
+    }
+    delivery_ = std::thread([this] { deliver_loop(); });
+  }
+
+  ~FastDdsBus() override { shutdown(); }
+
+  int matched_readers(Topic t) const override {
+    dds::PublicationMatchedStatus st;
+    const dds::DataWriter* w = writer_of(t);
+    if (w == nullptr || w->get_publication_matched_status(st) != ReturnCode_t::RETCODE_OK) return 0;
+    return st.current_count;
+  }
+
+  int matched_writers(Topic t) const override {
+    dds::SubscriptionMatchedStatus st;
+    const dds::DataReader* r = reader_of(t);
+    if (r == nullptr || r->get_subscription_matched_status(st) != ReturnCode_t::RETCODE_OK)
+      return 0;
+    return st.current_count;
+  }
+
+  std::uint64_t write_failures() const { return write_failures_.load(); }
+
+ protected:
+  void write(const runtime::PoseSample& s) override { send(pose_, s); }
+  void write(const runtime::PredictionSample& s) override { send(prediction_, s); }
+  void write(const runtime::CommandSample& s) override { send(command_, s); }
+  void write(const runtime::ActuationSample& s) override { send(actuation_, s); }
+  void write(const runtime::TruthSample& s) override { send(truth_, s); }
+  void write(const runtime::StatusSample& s) override { send(status_, s); }
+
+  void open_reader(Topic t) override {
+    switch (t) {
+      case Topic::pose:
+        return attach(t, pose_);
+      case Topic::prediction:
+        return attach(t, prediction_);
+      case Topic::command:
+        return attach(t, command_);
+      case Topic::actuation:
+        return attach(t, actuation_);
+      case Topic::truth:
+        return attach(t, truth_);
+      case Topic::status:
+        return attach(t, status_);
+    }
+  }
+
+ private:
+  [[noreturn]] static void fail(const std::string& what) {
+    throw std::runtime_error("fastdds: cannot create the " + what);
+  }
+
+  template <typename Wire, typename PubSub, typename Domain>
+  void open(Topic t, Endpoint<Wire, PubSub, Domain>& e) {
+    dds::TypeSupport type(new PubSub());
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+      fail("type of " + std::string(topic_name(t)));
+    e.topic = participant_->create_topic(std::string(topic_name(t)), type.get_type_name(),
+                                         dds::TOPIC_QOS_DEFAULT);
+    if (e.topic == nullptr) fail("topic " + std::string(topic_name(t)));
+    dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+    apply_qos(q, options().qos[t]);
+    q.reliable_writer_qos().times.heartbeatPeriod = seconds(options().qos.heartbeat_s);
+    e.writer = publisher_->create_datawriter(e.topic, q, nullptr, dds::StatusMask::none());
+    if (e.writer == nullptr) fail("writer of " + std::string(topic_name(t)));
+  }
+
+  // Listener delivery drains on the receive thread. Waitset delivery: the
+  // reader has no listener, its samples wait in its history (keep-last depth)
+  // until the delivery thread takes them, so a slow handler neither stalls
+  // Fast DDS's receive thread nor escapes the history bound.
+  template <typename Wire, typename PubSub, typename Domain>
+  void attach(Topic t, Endpoint<Wire, PubSub, Domain>& e) {
+    dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+    apply_qos(q, options().qos[t]);
+    auto drain = std::make_shared<Drain<Wire, Domain>>([this](const Domain& d) { deliver(d); });
+    if (options().delivery == Delivery::listener) {
+      e.listener = std::make_unique<DrainListener>([drain](dds::DataReader* r) { (*drain)(r); });
+      e.reader = subscriber_->create_datareader(e.topic, q, e.listener.get(),
+                                                dds::StatusMask::data_available());
+      if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
+      return;
+    }
+    e.reader = subscriber_->create_datareader(e.topic, q, nullptr, dds::StatusMask::none());
+    if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
+    e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
+    dds::DataReader* reader = e.reader;
+    {
+      std::lock_guard<std::mutex> lock(pending_mutex_);
+      pending_.push_back({reader, [drain, reader] { (*drain)(reader); }});
+    }
+    wake_.set_trigger_value(true);
+  }
+
+  struct Source {
+    dds::DataReader* reader;
+    std::function<void()> drain;
+  };
+
+  void deliver_loop() {
+    std::vector<Source> sources;
+    dds::ConditionSeq active;
+    while (running_.load()) {
+      waitset_.wait(active, seconds(0.1));
+      wake_.set_trigger_value(false);
+      {
+        std::lock_guard<std::mutex> lock(pending_mutex_);
+        for (auto& src : pending_) {
+          waitset_.attach_condition(src.reader->get_statuscondition());
+          sources.push_back(std::move(src));
+        }
+        pending_.clear();
+      }
+      for (auto& src : sources) src.drain();
+    }
+    for (auto& src : sources) waitset_.detach_condition(src.reader->get_statuscondition());
+  }
+
+  template <typename Wire, typename PubSub, typename Domain>
+  void send(Endpoint<Wire, PubSub, Domain>& e, const Domain& d) {
+    Wire w;
+    fastdds::to_wire(d, w);
+    if (!e.writer->write(&w)) {
+      const auto n = write_failures_.fetch_add(1) + 1;
+      const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+      auto last = last_failure_log_.load();
+      if (now - last > 1'000'000'000 && last_failure_log_.compare_exchange_strong(last, now)) {
+        spdlog::warn("[transport.fastdds] write failed on topic='{}' ({} failures in all)",
+                     topic_key(topic_of(e)), n);
+      }
+    }
+  }
+
+  template <typename E>
+  Topic topic_of(const E& e) const {
+    if constexpr (std::is_same_v<E, decltype(pose_)>) return Topic::pose;
+    if constexpr (std::is_same_v<E, decltype(prediction_)>) return Topic::prediction;
+    if constexpr (std::is_same_v<E, decltype(command_)>) return Topic::command;
+    if constexpr (std::is_same_v<E, decltype(actuation_)>) return Topic::actuation;
+    if constexpr (std::is_same_v<E, decltype(truth_)>) return Topic::truth;
+    (void)e;
+    return Topic::status;
+  }
+
+  const dds::DataWriter* writer_of(Topic t) const {
+    switch (t) {
+      case Topic::pose:
+        return pose_.writer;
+      case Topic::prediction:
+        return prediction_.writer;
+      case Topic::command:
+        return command_.writer;
+      case Topic::actuation:
+        return actuation_.writer;
+      case Topic::truth:
+        return truth_.writer;
+      case Topic::status:
+        return status_.writer;
+    }
+    return nullptr;
+  }
+
+  const dds::DataReader* reader_of(Topic t) const {
+    switch (t) {
+      case Topic::pose:
+        return pose_.reader;
+      case Topic::prediction:
+        return prediction_.reader;
+      case Topic::command:
+        return command_.reader;
+      case Topic::actuation:
+        return actuation_.reader;
+      case Topic::truth:
+        return truth_.reader;
+      case Topic::status:
+        return status_.reader;
+    }
+    return nullptr;
+  }
+
+  void shutdown() {
+    running_.store(false);
+    wake_.set_trigger_value(true);
+    if (delivery_.joinable()) delivery_.join();
+    if (participant_ == nullptr) return;
+    waitset_.detach_condition(wake_);
+    // The delivery thread has stopped: no take() runs while entities go.
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
+  }
+
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  Endpoint<msg::PoseSample, msg::PoseSamplePubSubType, runtime::PoseSample> pose_;
+  Endpoint<msg::PredictionSample, msg::PredictionSamplePubSubType, runtime::PredictionSample>
+      prediction_;
+  Endpoint<msg::CommandSample, msg::CommandSamplePubSubType, runtime::CommandSample> command_;
+  Endpoint<msg::ActuationSample, msg::ActuationSamplePubSubType, runtime::ActuationSample>
+      actuation_;
+  Endpoint<msg::TruthSample, msg::TruthSamplePubSubType, runtime::TruthSample> truth_;
+  Endpoint<msg::StatusSample, msg::StatusSamplePubSubType, runtime::StatusSample> status_;
+  dds::WaitSet waitset_;
+  dds::GuardCondition wake_;
+  std::mutex pending_mutex_;
+  std::vector<Source> pending_;
+  std::atomic<bool> running_{true};
+  std::thread delivery_;
+  std::atomic<std::uint64_t> write_failures_{0};
+  std::atomic<std::int64_t> last_failure_log_{0};
+};
+
+}  // namespace
+
+std::unique_ptr<DdsBus> make_fastdds_bus(const DdsOptions& options) {
+  return std::make_unique<FastDdsBus>(options);
+}
+
+}  // namespace smcpc::transport

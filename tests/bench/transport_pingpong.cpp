@@ -1,0 +1,163 @@
+// transport_pingpong: round-trip latency and sustained throughput of a
+// pose-sized sample through our bus (any backend, or two different ones).
+//
+//   transport_pingpong --vendor V --domain D --role pong [--seconds S]
+//   transport_pingpong --vendor V --domain D --role ping --mode rtt [--count N]
+//   transport_pingpong --vendor V --domain D --role ping --mode throughput [--count N]
+//
+// rtt: ping publishes a PoseSample, pong answers with a pose-sized
+// ActuationSample of the same step; prints rtt_median_us and rtt_p99_us.
+// throughput: ping publishes N poses back to back (reliable, keep-last N so
+// none is overwritten); pong counts them and reports, on the status topic,
+// how long the N took; prints samples_per_s.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "smcpc/transport/factory.hpp"
+
+namespace {
+
+using namespace smcpc;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+struct Args {
+  std::string vendor, role, mode = "rtt";
+  int domain = 0, count = 5000;
+  double seconds = 60;
+};
+
+bool matched(transport::DdsBus& bus, transport::Topic out, transport::Topic in) {
+  return bus.wait_for_readers(out, 1, 30s) && bus.wait_for_writers(in, 1, 30s);
+}
+
+int pong(transport::DdsBus& bus, const Args& a) {
+  std::atomic<long> received{0};
+  std::atomic<bool> done{false};
+  Clock::time_point first{};
+  bus.subscribe(runtime::Handler<runtime::PoseSample>([&](const runtime::PoseSample& p) {
+    if (p.agent == 0) {  // rtt: answer at once
+      bus.publish(runtime::ActuationSample{0, p.step, p.x, p.y, p.phi});
+    } else {  // throughput: count; the last one carries the total in step
+      if (received.fetch_add(1) == 0) first = Clock::now();
+      if (received.load() == static_cast<long>(p.x)) {
+        const double took = std::chrono::duration<double>(Clock::now() - first).count();
+        bus.publish(runtime::StatusSample{"pong", received.load(),
+                                          runtime::StatusSample::State::running, 0, 0, 0, took});
+        received.store(0);
+      }
+    }
+  }));
+  bus.subscribe(runtime::Handler<runtime::StatusSample>([&](const runtime::StatusSample& s) {
+    if (s.process == "ping-bye") done.store(true);
+  }));
+  const auto deadline = Clock::now() + std::chrono::duration<double>(a.seconds);
+  while (!done.load() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  return done.load() ? 0 : 3;
+}
+
+int ping_rtt(transport::DdsBus& bus, const Args& a) {
+  std::mutex m;
+  std::condition_variable cv;
+  long answered = -1;
+  bus.subscribe(runtime::Handler<runtime::ActuationSample>([&](const runtime::ActuationSample& s) {
+    std::lock_guard<std::mutex> lock(m);
+    answered = s.step;
+    cv.notify_one();
+  }));
+  if (!matched(bus, transport::Topic::pose, transport::Topic::actuation)) {
+    std::fprintf(stderr, "transport_pingpong: the pong did not match within 30 s\n");
+    return 3;
+  }
+  std::vector<double> rtt;
+  const int warmup = 200;
+  for (int i = 0; i < warmup + a.count; ++i) {
+    const auto t0 = Clock::now();
+    bus.publish(runtime::PoseSample{0, i, 0.1 * i, 0.2, 0.3});
+    std::unique_lock<std::mutex> lock(m);
+    if (!cv.wait_for(lock, 2s, [&] { return answered == i; })) {
+      std::fprintf(stderr, "transport_pingpong: no answer to ping %d within 2 s\n", i);
+      return 3;
+    }
+    if (i >= warmup)
+      rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  std::sort(rtt.begin(), rtt.end());
+  std::printf("rtt_median_us=%.1f rtt_p99_us=%.1f samples=%zu\n", rtt[rtt.size() / 2],
+              rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)], rtt.size());
+  return 0;
+}
+
+int ping_throughput(transport::DdsBus& bus, const Args& a) {
+  std::atomic<double> took{-1.0};
+  bus.subscribe(runtime::Handler<runtime::StatusSample>([&](const runtime::StatusSample& s) {
+    if (s.process == "pong" && s.step == a.count) took.store(s.latency_s);
+  }));
+  if (!matched(bus, transport::Topic::pose, transport::Topic::status)) {
+    std::fprintf(stderr, "transport_pingpong: the pong did not match within 30 s\n");
+    return 3;
+  }
+  const auto t0 = Clock::now();
+  for (int i = 0; i < a.count; ++i)
+    bus.publish(runtime::PoseSample{1, i, static_cast<double>(a.count), 0.2, 0.3});
+  while (took.load() < 0 && Clock::now() - t0 < 60s) std::this_thread::sleep_for(1ms);
+  if (took.load() < 0) {
+    std::fprintf(stderr, "transport_pingpong: the pong did not report %d samples within 60 s\n",
+                 a.count);
+    return 3;
+  }
+  std::printf("samples_per_s=%.0f samples=%d\n", a.count / took.load(), a.count);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--vendor")
+      a.vendor = v;
+    else if (k == "--role")
+      a.role = v;
+    else if (k == "--mode")
+      a.mode = v;
+    else if (k == "--domain")
+      a.domain = std::atoi(v.c_str());
+    else if (k == "--count")
+      a.count = std::atoi(v.c_str());
+    else if (k == "--seconds")
+      a.seconds = std::atof(v.c_str());
+  }
+  transport::DdsOptions o;
+  o.domain_id = a.domain;
+  o.qos = transport::QosPolicy::defaults(
+      std::max(16, a.mode == "throughput" || a.role == "pong" ? 200000 : 16));
+  try {
+    auto bus = transport::make_dds_bus(a.vendor, o);
+    int rc = 0;
+    if (a.role == "pong") {
+      rc = pong(*bus, a);
+    } else {
+      rc = a.mode == "rtt" ? ping_rtt(*bus, a) : ping_throughput(*bus, a);
+      for (int n = 0; n < 5; ++n) {
+        bus->publish(runtime::StatusSample{"ping-bye", 0, runtime::StatusSample::State::stopping, 0,
+                                           0, 0, 0});
+        std::this_thread::sleep_for(20ms);
+      }
+    }
+    return rc;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "transport_pingpong: %s\n", e.what());
+    return 1;
+  }
+}

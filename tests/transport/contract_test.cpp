@@ -1,0 +1,448 @@
+// The bus contract, one suite instantiated once per backend this build has
+// (inprocess, fastdds, cyclonedds): typed round trip of every topic type,
+// keyed instances, ordering and no loss, history depth, late joiners, two
+// writers for one key, orderly shutdown. Every DDS test has its own domain
+// id so that `ctest -j2` cannot cross-talk, and every wait has a timeout.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "smcpc/config/load.hpp"
+#include "smcpc/transport/factory.hpp"
+
+namespace smcpc::transport {
+namespace {
+
+using namespace std::chrono_literals;
+using runtime::Step;
+
+constexpr auto kMatchTimeout = 20s;
+constexpr auto kDataTimeout = 20s;
+
+// Samples collected by a handler, with a bounded wait for a count.
+template <typename T>
+class Inbox {
+ public:
+  void push(const T& s) {
+    std::lock_guard<std::mutex> lock(m_);
+    items_.push_back(s);
+    cv_.notify_all();
+  }
+  bool wait_for(std::size_t n, std::chrono::milliseconds timeout = kDataTimeout) {
+    std::unique_lock<std::mutex> lock(m_);
+    return cv_.wait_for(lock, timeout, [&] { return items_.size() >= n; });
+  }
+  std::vector<T> items() {
+    std::lock_guard<std::mutex> lock(m_);
+    return items_;
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(m_);
+    return items_.size();
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<T> items_;
+};
+
+class BusContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  bool dds() const { return GetParam() != "inprocess"; }
+
+  // A distinct DDS domain per test and vendor (ports 7400 + 250 d, d <= 232).
+  // A fixed offset per vendor, whatever the build has, so that two builds
+  // running at once cannot meet either.
+  int domain(int test_index) const {
+    const int v = GetParam() == "fastdds" ? 1 : GetParam() == "cyclonedds" ? 2 : 0;
+    return 100 + 3 * test_index + v;
+  }
+
+  DdsOptions options(int test_index, int depth = 16) const {
+    DdsOptions o;
+    o.domain_id = domain(test_index);
+    o.qos = QosPolicy::defaults(depth);
+    o.limits.agent_count = 1000;
+    return o;
+  }
+
+  // The in-process bus is one object shared by writer and reader; DDS gets
+  // two participants so that samples really cross the middleware.
+  struct Pair {
+    std::unique_ptr<runtime::Bus> own_writer;
+    std::unique_ptr<runtime::Bus> own_reader;
+    runtime::Bus* writer = nullptr;
+    runtime::Bus* reader = nullptr;
+  };
+  Pair make_pair(const DdsOptions& o) const {
+    Pair p;
+    p.own_writer = make_bus(GetParam(), o);
+    p.writer = p.own_writer.get();
+    if (dds()) {
+      p.own_reader = make_bus(GetParam(), o);
+      p.reader = p.own_reader.get();
+    } else {
+      p.reader = p.writer;
+    }
+    return p;
+  }
+
+  // Matching is asymmetric: the writer may see the reader before the reader
+  // knows the writer, and a volatile reader loses what comes in between. So
+  // wait on both sides: the writer has a reader, the reader has `writers`.
+  void wait_matched(runtime::Bus* writer, runtime::Bus* reader, Topic t, int writers = 1) const {
+    if (!dds()) return;
+    auto* w = dynamic_cast<DdsBus*>(writer);
+    auto* r = dynamic_cast<DdsBus*>(reader);
+    ASSERT_NE(w, nullptr);
+    ASSERT_NE(r, nullptr);
+    ASSERT_TRUE(w->wait_for_readers(t, 1, kMatchTimeout))
+        << GetParam() << ": no reader matched topic " << topic_name(t) << " within "
+        << kMatchTimeout.count() << " s";
+    // The reader's own participant has a writer of every topic, which matches too.
+    ASSERT_TRUE(r->wait_for_writers(t, writers + 1, kMatchTimeout))
+        << GetParam() << ": the reader of " << topic_name(t) << " did not see " << writers
+        << " writer(s) within " << kMatchTimeout.count() << " s";
+  }
+};
+
+runtime::PredictionSample prediction(std::uint32_t agent, Step step) {
+  runtime::PredictionSample p{agent, step, step + 2, {}};
+  for (int i = 0; i < 18; ++i) p.rows.push_back(0.1 * i + static_cast<double>(step) * 1e-3 + 1e-17);
+  return p;
+}
+
+TEST_P(BusContract, EveryTopicTypeRoundTripsWithExactValues) {
+  auto pair = make_pair(options(0));
+  Inbox<runtime::PoseSample> poses;
+  Inbox<runtime::PredictionSample> predictions;
+  Inbox<runtime::CommandSample> commands;
+  Inbox<runtime::ActuationSample> actuations;
+  Inbox<runtime::TruthSample> truths;
+  Inbox<runtime::StatusSample> statuses;
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PredictionSample>([&](const auto& s) { predictions.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::CommandSample>([&](const auto& s) { commands.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::ActuationSample>([&](const auto& s) { actuations.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::TruthSample>([&](const auto& s) { truths.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::StatusSample>([&](const auto& s) { statuses.push(s); }));
+  for (Topic t : kAllTopics) wait_matched(pair.writer, pair.reader, t);
+
+  const runtime::PoseSample pose{7, 123456789012LL, 0.7000000000000001, -2.2100000000000004,
+                                 0.0942477796076938};
+  const auto pred = prediction(3, 42);
+  const runtime::CommandSample cmd{
+      2, 43, {0.1, -0.2, 0.003, 0.4, -0.5, 0.006, 5e-324, -0.0, 1.7976931348623157e308}};
+  const runtime::ActuationSample act{1, 44, 0.25, -0.125, 0.075};
+  const runtime::TruthSample truth{0, 45, {1, 2, 3, 4, 5, 6}, {0.1, 0.2, 0.3}};
+  const runtime::StatusSample status{
+      "cloud-node/cloud-a", 46, runtime::StatusSample::State::running, 1, 2, 3, 1.5e-4};
+  pair.writer->publish(pose);
+  pair.writer->publish(pred);
+  pair.writer->publish(cmd);
+  pair.writer->publish(act);
+  pair.writer->publish(truth);
+  pair.writer->publish(status);
+
+  ASSERT_TRUE(poses.wait_for(1) && predictions.wait_for(1) && commands.wait_for(1) &&
+              actuations.wait_for(1) && truths.wait_for(1) && statuses.wait_for(1))
+      << GetParam() << ": not every type arrived";
+  const auto p = poses.items().front();
+  EXPECT_EQ(p.agent, pose.agent);
+  EXPECT_EQ(p.step, pose.step);
+  EXPECT_EQ(p.x, pose.x);
+  EXPECT_EQ(p.y, pose.y);
+  EXPECT_EQ(p.phi, pose.phi);
+  const auto r = predictions.items().front();
+  EXPECT_EQ(r.agent, pred.agent);
+  EXPECT_EQ(r.step, pred.step);
+  EXPECT_EQ(r.first_step, pred.first_step);
+  EXPECT_EQ(r.rows, pred.rows);
+  const auto c = commands.items().front();
+  EXPECT_EQ(c.agent, cmd.agent);
+  EXPECT_EQ(c.step, cmd.step);
+  EXPECT_EQ(c.inputs, cmd.inputs);
+  EXPECT_TRUE(std::signbit(c.inputs[7]));
+  const auto a = actuations.items().front();
+  EXPECT_EQ(a.agent, act.agent);
+  EXPECT_EQ(a.step, act.step);
+  EXPECT_EQ(a.fx, act.fx);
+  EXPECT_EQ(a.fy, act.fy);
+  EXPECT_EQ(a.torque, act.torque);
+  const auto t = truths.items().front();
+  EXPECT_EQ(t.agent, truth.agent);
+  EXPECT_EQ(t.state, truth.state);
+  EXPECT_EQ(t.input, truth.input);
+  const auto s = statuses.items().front();
+  EXPECT_EQ(s.process, status.process);
+  EXPECT_EQ(s.step, status.step);
+  EXPECT_EQ(s.state, status.state);
+  EXPECT_EQ(s.deadline_misses, 1u);
+  EXPECT_EQ(s.late_samples, 2u);
+  EXPECT_EQ(s.dropped_samples, 3u);
+  EXPECT_EQ(s.latency_s, status.latency_s);
+}
+
+TEST_P(BusContract, HundredAgentsShareOneKeyedTopic) {
+  auto pair = make_pair(options(1));
+  Inbox<runtime::PoseSample> poses;
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  for (std::uint32_t agent = 0; agent < 100; ++agent) {
+    pair.writer->publish(runtime::PoseSample{agent, 5, 0.01 * agent, -0.02 * agent, 0.001 * agent});
+  }
+  ASSERT_TRUE(poses.wait_for(100)) << "received " << poses.size() << " of 100";
+  std::vector<int> seen(100, 0);
+  for (const auto& p : poses.items()) {
+    ASSERT_LT(p.agent, 100u);
+    ++seen[p.agent];
+    EXPECT_EQ(p.x, 0.01 * p.agent);
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+}
+
+TEST_P(BusContract, BurstOfTenThousandArrivesInOrderWithoutLoss) {
+  constexpr int kBurst = 10000;
+  auto pair = make_pair(options(2, kBurst));
+  Inbox<runtime::PoseSample> poses;
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  for (int k = 0; k < kBurst; ++k) {
+    pair.writer->publish(runtime::PoseSample{4, k, static_cast<double>(k), 0.0, 0.0});
+  }
+  ASSERT_TRUE(poses.wait_for(kBurst, 60s)) << "received " << poses.size() << " of " << kBurst;
+  const auto items = poses.items();
+  ASSERT_EQ(items.size(), static_cast<size_t>(kBurst));
+  for (int k = 0; k < kBurst; ++k)
+    ASSERT_EQ(items[static_cast<size_t>(k)].step, k) << "out of order at " << k;
+}
+
+TEST_P(BusContract, ReaderThatJoinsLateGetsOnlyNewSamples) {
+  auto pair = make_pair(options(3));
+  // A reader on another topic makes sure the writer's participant is up.
+  for (int k = 0; k < 5; ++k) pair.writer->publish(runtime::PoseSample{1, k, 1.0, 2.0, 3.0});
+  Inbox<runtime::PoseSample> poses;
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  pair.writer->publish(runtime::PoseSample{1, 100, 1.0, 2.0, 3.0});
+  ASSERT_TRUE(poses.wait_for(1));
+  std::this_thread::sleep_for(100ms);  // let anything stale that would come arrive
+  const auto items = poses.items();
+  ASSERT_EQ(items.size(), 1u) << "a volatile reader received samples from before it joined";
+  EXPECT_EQ(items.front().step, 100);
+}
+
+TEST_P(BusContract, TwoWritersForOneKeyAreBothHeard) {
+  const auto o = options(4, 256);  // keep-last must hold the whole burst of one key
+  auto first = make_pair(o);
+  std::unique_ptr<runtime::Bus> second_owner = dds() ? make_bus(GetParam(), o) : nullptr;
+  runtime::Bus* second = dds() ? second_owner.get() : first.writer;
+  Inbox<runtime::PoseSample> poses;
+  first.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(first.writer, first.reader, Topic::pose, 2);
+  wait_matched(second, first.reader, Topic::pose, 2);
+  for (int k = 0; k < 50; ++k) {
+    first.writer->publish(runtime::PoseSample{9, k, 1.0, 0.0, 0.0});
+    second->publish(runtime::PoseSample{9, k, 2.0, 0.0, 0.0});
+  }
+  ASSERT_TRUE(poses.wait_for(100)) << "received " << poses.size() << " of 100";
+  int from_first = 0, from_second = 0;
+  Step last_first = -1, last_second = -1;
+  for (const auto& p : poses.items()) {
+    if (p.x == 1.0) {
+      ++from_first;
+      EXPECT_GT(p.step, last_first);
+      last_first = p.step;
+    } else {
+      ++from_second;
+      EXPECT_GT(p.step, last_second);
+      last_second = p.step;
+    }
+  }
+  EXPECT_EQ(from_first, 50);
+  EXPECT_EQ(from_second, 50);
+}
+
+TEST_P(BusContract, OrderlyShutdownWhileSamplesFlow) {
+  // Buses created and destroyed while data is in flight: no crash, no leak
+  // (AddressSanitizer's leak check runs at exit), no callback after delete.
+  for (int round = 0; round < 3; ++round) {
+    auto pair = make_pair(options(5));
+    std::atomic<int> received{0};
+    pair.reader->subscribe(
+        runtime::Handler<runtime::PredictionSample>([&](const auto&) { ++received; }));
+    wait_matched(pair.writer, pair.reader, Topic::prediction);
+    for (int k = 0; k < 200; ++k) pair.writer->publish(prediction(1, k));
+  }
+  SUCCEED();
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, BusContract, ::testing::ValuesIn(available_vendors()),
+                         [](const auto& vendor) { return vendor.param; });
+
+// What only a network backend does: validate at the boundary and keep a
+// bounded history per key.
+class DdsContract : public BusContract {};
+
+std::vector<std::string> dds_vendors() {
+  std::vector<std::string> v;
+  for (const auto& name : available_vendors()) {
+    if (name != "inprocess") v.push_back(name);
+  }
+  return v;
+}
+
+TEST_P(DdsContract, MalformedSamplesAreDroppedAndCounted) {
+  auto o = options(6);
+  o.limits.agent_count = 10;
+  o.limits.max_rows = 30;
+  auto pair = make_pair(o);
+  auto* reader = dynamic_cast<DdsBus*>(pair.reader);
+  Inbox<runtime::PoseSample> poses;
+  Inbox<runtime::PredictionSample> predictions;
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PoseSample>([&](const auto& s) { poses.push(s); }));
+  pair.reader->subscribe(
+      runtime::Handler<runtime::PredictionSample>([&](const auto& s) { predictions.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  wait_matched(pair.writer, pair.reader, Topic::prediction);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  pair.writer->publish(runtime::PoseSample{1, 10, nan, 0.0, 0.0});  // non-finite
+  pair.writer->publish(
+      runtime::PoseSample{1, 11, 0.0, std::numeric_limits<double>::infinity(), 0.0});
+  pair.writer->publish(runtime::PoseSample{42, 12, 0.0, 0.0, 0.0});              // unknown agent
+  pair.writer->publish(runtime::PoseSample{1, 13, 0.5, 0.0, 0.0});               // good
+  pair.writer->publish(runtime::PoseSample{1, 13 + 10'000'000, 0.0, 0.0, 0.0});  // far future
+  pair.writer->publish(runtime::PredictionSample{1, 14, 15, {1.0, 2.0}});        // not triples
+  pair.writer->publish(
+      runtime::PredictionSample{1, 15, 16, std::vector<double>(33, 0.0)});      // too long
+  pair.writer->publish(runtime::PredictionSample{1, 16, 17, {1.0, nan, 3.0}});  // non-finite
+  pair.writer->publish(runtime::PredictionSample{1, 17, 18, {1.0, 2.0, 3.0}});  // good
+  pair.writer->publish(runtime::PoseSample{1, 18, 0.75, 0.0, 0.0});             // good, the marker
+  ASSERT_TRUE(poses.wait_for(2));
+  ASSERT_TRUE(predictions.wait_for(1));
+  // Both good poses arrived and nothing else: the marker came after every bad one.
+  for (int i = 0; i < 100 && reader->drops().total() < 7; ++i) std::this_thread::sleep_for(10ms);
+  const auto got = poses.items();
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].x, 0.5);
+  EXPECT_EQ(got[1].x, 0.75);
+  EXPECT_EQ(predictions.items().size(), 1u);
+  EXPECT_EQ(reader->drops().get(Topic::pose, DropReason::non_finite), 2u);
+  EXPECT_EQ(reader->drops().get(Topic::pose, DropReason::unknown_agent), 1u);
+  EXPECT_EQ(reader->drops().get(Topic::pose, DropReason::step_out_of_window), 1u);
+  EXPECT_EQ(reader->drops().get(Topic::prediction, DropReason::bad_length), 2u);
+  EXPECT_EQ(reader->drops().get(Topic::prediction, DropReason::non_finite), 1u);
+  EXPECT_EQ(reader->drops().total(), 7u);
+}
+
+TEST_P(DdsContract, HistoryDepthBoundsWhatASlowReaderGets) {
+  constexpr int kDepth = 4;
+  auto o = options(7, kDepth);
+  o.delivery = Delivery::waitset;  // a listener would hold up reception instead
+  auto pair = make_pair(o);
+  std::mutex gate;
+  std::unique_lock<std::mutex> hold(gate);  // the handler blocks on its first sample
+  Inbox<runtime::PoseSample> poses;
+  pair.reader->subscribe(runtime::Handler<runtime::PoseSample>([&](const auto& s) {
+    if (s.step == 0) std::lock_guard<std::mutex> wait(gate);
+    poses.push(s);
+  }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  pair.writer->publish(runtime::PoseSample{2, 0, 0.0, 0.0, 0.0});
+  std::this_thread::sleep_for(200ms);  // the reader is now blocked in its handler
+  for (int k = 1; k <= 200; ++k) pair.writer->publish(runtime::PoseSample{2, k, 0.0, 0.0, 0.0});
+  std::this_thread::sleep_for(300ms);
+  hold.unlock();
+  ASSERT_TRUE(poses.wait_for(2));
+  // Wait until the newest sample has arrived, then count.
+  for (int i = 0; i < 500 && poses.items().back().step != 200; ++i)
+    std::this_thread::sleep_for(10ms);
+  const auto items = poses.items();
+  EXPECT_EQ(items.back().step, 200) << "the newest sample must survive";
+  // The first, then at most the reader's history depth (plus what was in the
+  // middle of delivery when the handler blocked).
+  EXPECT_LE(items.size(), static_cast<size_t>(1 + kDepth + 2))
+      << "keep-last depth " << kDepth << " not honoured";
+  for (size_t i = 1; i < items.size(); ++i) EXPECT_GT(items[i].step, items[i - 1].step);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, DdsContract, ::testing::ValuesIn(dds_vendors()),
+                         [](const auto& vendor) { return vendor.param; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DdsContract);
+
+TEST(VendorSelection, UnknownVendorListsWhatThisBuildHas) {
+  try {
+    make_bus("opensplice", DdsOptions{});
+    FAIL() << "expected UnknownVendor";
+  } catch (const UnknownVendor& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'opensplice'"), std::string::npos) << what;
+    for (const auto& v : available_vendors()) EXPECT_NE(what.find(v), std::string::npos) << what;
+  }
+}
+
+TEST(VendorSelection, EnvironmentOverridesTheConfiguration) {
+  ::setenv("SMCPC_DDS_VENDOR", "cyclonedds", 1);
+  EXPECT_EQ(resolve_vendor("fastdds"), "cyclonedds");
+  ::setenv("SMCPC_DDS_VENDOR", "", 1);
+  EXPECT_EQ(resolve_vendor("fastdds"), "fastdds");
+  ::unsetenv("SMCPC_DDS_VENDOR");
+  EXPECT_EQ(resolve_vendor("inprocess"), "inprocess");
+}
+
+TEST(VendorSelection, DomainIdIsValidated) {
+  for (const auto& v : dds_vendors()) {
+    DdsOptions o;
+    o.domain_id = 233;
+    EXPECT_THROW(make_bus(v, o), std::invalid_argument) << v;
+  }
+}
+
+TEST(ScenarioOptions, QosAndLimitsComeFromTheScenario) {
+  const auto sc = config::load_scenario_from_string(R"(
+timing: {duration: 1}
+transport:
+  vendor: fastdds
+  domain_id: 17
+  qos: {depth: 8, heartbeat: 0.02, topics: {pose: {depth: 32}, status: {reliable: false}}}
+clouds: [{name: c, intra_delay: 1, agents: [a, b]}]
+controller: {horizon: {Nu: 4, Ny: 6}}
+agents:
+  - {name: a, mass: 1, inertia: 1, sensor_delay: 1, actuator_delay: 2, neighbors: [b]}
+  - {name: b, mass: 1, inertia: 1, sensor_delay: 1, actuator_delay: 1, neighbors: [a]}
+)",
+                                                    "qos.yaml");
+  const DdsOptions o = dds_options(sc);
+  EXPECT_EQ(o.domain_id, 17);
+  EXPECT_EQ(o.qos[Topic::pose].depth, 32);
+  EXPECT_EQ(o.qos[Topic::prediction].depth, 8);
+  EXPECT_TRUE(o.qos[Topic::pose].reliable);
+  EXPECT_FALSE(o.qos[Topic::status].reliable);
+  EXPECT_GT(o.qos[Topic::status].deadline_s, 0.0);  // the defaults under the overrides
+  EXPECT_EQ(o.qos.heartbeat_s, 0.02);
+  EXPECT_EQ(o.limits.agent_count, 2u);
+  EXPECT_EQ(o.limits.max_inputs, 15u);
+  EXPECT_GE(o.limits.max_rows, 3u * (6 + 1 + 2));  // N_y + cbar for these delays
+}
+
+}  // namespace
+}  // namespace smcpc::transport

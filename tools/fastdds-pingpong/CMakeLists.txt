@@ -1,0 +1,3 @@
+# The raw Fast DDS ping-pong baseline of tools/bench-transport.
+add_executable(fastdds_raw_pingpong raw_pingpong.cpp)
+target_link_libraries(fastdds_raw_pingpong PRIVATE smcpc_fastdds_types)
