@@ -4,7 +4,8 @@
 //
 // The publisher waits until a reader has matched every topic, publishes N
 // samples of every topic type (deterministic values), and waits for the
-// subscriber's acknowledgement on the status topic. The subscriber checks
+// subscriber's acknowledgement on the status topic, so status crosses in
+// both directions. The subscriber checks
 // every sample exactly (values, count, order per agent), then acknowledges.
 // Exit codes: 0 success, 1 wrong or missing data, 2 usage, 3 timeout (the
 // message says what it waited for), 4 stopped by SIGINT/SIGTERM (cleanly).
@@ -174,7 +175,10 @@ int run_pub(transport::DdsBus& bus, const Args& a) {
     if (s.process == "probe-sub-done" && s.step == a.count) acked.store(true);
   }));
   for (transport::Topic t : transport::kAllTopics) {
-    if (!wait_until([&] { return bus.matched_readers(t) >= 1; }, a.timeout_s)) {
+    // Our own status reader (for the acknowledgement) matches our status
+    // writer too: on that topic the subscriber's reader is the second.
+    const int readers = t == transport::Topic::status ? 2 : 1;
+    if (!wait_until([&] { return bus.matched_readers(t) >= readers; }, a.timeout_s)) {
       return timeout("a reader of " + std::string(transport::topic_name(t)) + " (domain " +
                      std::to_string(a.domain) + ")");
     }
@@ -191,10 +195,6 @@ int run_pub(transport::DdsBus& bus, const Args& a) {
     bus.publish(actuation(i));
     bus.publish(truth(i));
     bus.publish(status(i));
-    // About one control step's worth of traffic at a time, not one burst:
-    // keep-last reliability repairs losses only while the writer still holds
-    // the sample.
-    if (i % 10 == 9) std::this_thread::sleep_for(1ms);
   }
   if (!wait_until([&] { return acked.load(); }, a.timeout_s))
     return timeout("the subscriber's acknowledgement");
@@ -288,6 +288,7 @@ int main(int argc, char** argv) {
   o.domain_id = a.domain;
   o.qos = transport::QosPolicy::defaults(4 * a.count);  // no sample may be overwritten unread
   o.limits.agent_count = 16;
+
   try {
     auto bus = transport::make_dds_bus(a.vendor, o);
     const int rc = a.role == "pub" ? run_pub(*bus, a) : run_sub(*bus, a);
