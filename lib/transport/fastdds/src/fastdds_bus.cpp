@@ -166,20 +166,7 @@ class FastDdsBus final : public DdsBus {
   void write(const runtime::StatusSample& s) override { send(status_, s); }
 
   void open_reader(Topic t) override {
-    switch (t) {
-      case Topic::pose:
-        return attach(t, pose_);
-      case Topic::prediction:
-        return attach(t, prediction_);
-      case Topic::command:
-        return attach(t, command_);
-      case Topic::actuation:
-        return attach(t, actuation_);
-      case Topic::truth:
-        return attach(t, truth_);
-      case Topic::status:
-        return attach(t, status_);
-    }
+    visit(*this, t, [&](auto& e) { attach(t, e); });
   }
 
  private:
@@ -279,40 +266,36 @@ class FastDdsBus final : public DdsBus {
     return Topic::status;
   }
 
-  const dds::DataWriter* writer_of(Topic t) const {
+  // Calls f with the endpoint of topic t: the one place that maps a topic to
+  // its (differently typed) endpoint member.
+  template <typename Self, typename F>
+  static void visit(Self& self, Topic t, F&& f) {
     switch (t) {
       case Topic::pose:
-        return pose_.writer;
+        return f(self.pose_);
       case Topic::prediction:
-        return prediction_.writer;
+        return f(self.prediction_);
       case Topic::command:
-        return command_.writer;
+        return f(self.command_);
       case Topic::actuation:
-        return actuation_.writer;
+        return f(self.actuation_);
       case Topic::truth:
-        return truth_.writer;
+        return f(self.truth_);
       case Topic::status:
-        return status_.writer;
+        return f(self.status_);
     }
-    return nullptr;
+  }
+
+  const dds::DataWriter* writer_of(Topic t) const {
+    const dds::DataWriter* w = nullptr;
+    visit(*this, t, [&](const auto& e) { w = e.writer; });
+    return w;
   }
 
   const dds::DataReader* reader_of(Topic t) const {
-    switch (t) {
-      case Topic::pose:
-        return pose_.reader;
-      case Topic::prediction:
-        return prediction_.reader;
-      case Topic::command:
-        return command_.reader;
-      case Topic::actuation:
-        return actuation_.reader;
-      case Topic::truth:
-        return truth_.reader;
-      case Topic::status:
-        return status_.reader;
-    }
-    return nullptr;
+    const dds::DataReader* r = nullptr;
+    visit(*this, t, [&](const auto& e) { r = e.reader; });
+    return r;
   }
 
   void shutdown() {
