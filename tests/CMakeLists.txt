@@ -9,6 +9,11 @@ endif()
 # In-process integration tests (label `integration`).
 add_subdirectory(integration)
 
+# Device tests (label `devices`), and the frame parsers' fuzz targets
+# replayed over their seed corpus (libFuzzer itself: tools/fuzz).
+add_subdirectory(devices)
+add_subdirectory(fuzz)
+
 # Transport tests (label `transport`).
 add_subdirectory(transport)
 

@@ -11,3 +11,4 @@ target_compile_definitions(simulate_bench PRIVATE SMCPC_SOURCE_DIR="${PROJECT_SO
 
 add_executable(transport_pingpong transport_pingpong.cpp)
 target_link_libraries(transport_pingpong PRIVATE smcpc_transport smcpc_warnings)
+target_include_directories(transport_pingpong PRIVATE ${PROJECT_SOURCE_DIR}/tools/fastdds-pingpong)

@@ -6,7 +6,9 @@
 //   transport_pingpong --vendor V --domain D --role ping --mode throughput [--count N]
 //
 // rtt: ping publishes a PoseSample, pong answers with a pose-sized
-// ActuationSample of the same step; prints rtt_median_us and rtt_p99_us.
+// ActuationSample of the same step, and the next ping leaves from the
+// handler of that answer (ping_chain.hpp); prints rtt_median_us and
+// rtt_p99_us.
 // throughput: ping publishes N poses back to back (reliable, keep-last N so
 // none is overwritten); pong counts them and reports, on the status topic,
 // how long the N took; prints samples_per_s.
@@ -14,14 +16,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "ping_chain.hpp"
 #include "smcpc/transport/factory.hpp"
 
 namespace {
@@ -62,38 +63,24 @@ int pong(transport::DdsBus& bus, const Args& a) {
   }));
   const auto deadline = Clock::now() + std::chrono::duration<double>(a.seconds);
   while (!done.load() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  if (!done.load()) std::fprintf(stderr, "pong: %ld samples of a flood had arrived\n", received.load());
   return done.load() ? 0 : 3;
 }
 
 int ping_rtt(transport::DdsBus& bus, const Args& a) {
-  std::mutex m;
-  std::condition_variable cv;
-  long answered = -1;
-  bus.subscribe(runtime::Handler<runtime::ActuationSample>([&](const runtime::ActuationSample& s) {
-    std::lock_guard<std::mutex> lock(m);
-    answered = s.step;
-    cv.notify_one();
-  }));
+  bench::PingChain chain(
+      [&](long i) {
+        bus.publish(runtime::PoseSample{0, i, 0.1 * static_cast<double>(i), 0.2, 0.3});
+      },
+      a.count);
+  bus.subscribe(runtime::Handler<runtime::ActuationSample>(
+      [&](const runtime::ActuationSample& s) { chain.on_answer(s.step); }));
   if (!matched(bus, transport::Topic::pose, transport::Topic::actuation)) {
     std::fprintf(stderr, "transport_pingpong: the pong did not match within 30 s\n");
     return 3;
   }
-  std::vector<double> rtt;
-  const int warmup = 200;
-  for (int i = 0; i < warmup + a.count; ++i) {
-    const auto t0 = Clock::now();
-    bus.publish(runtime::PoseSample{0, i, 0.1 * i, 0.2, 0.3});
-    std::unique_lock<std::mutex> lock(m);
-    if (!cv.wait_for(lock, 2s, [&] { return answered == i; })) {
-      std::fprintf(stderr, "transport_pingpong: no answer to ping %d within 2 s\n", i);
-      return 3;
-    }
-    if (i >= warmup)
-      rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-  }
-  std::sort(rtt.begin(), rtt.end());
-  std::printf("rtt_median_us=%.1f rtt_p99_us=%.1f samples=%zu\n", rtt[rtt.size() / 2],
-              rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)], rtt.size());
+  if (!chain.run(2000ms)) return 3;
+  chain.print();
   return 0;
 }
 
@@ -109,13 +96,15 @@ int ping_throughput(transport::DdsBus& bus, const Args& a) {
   const auto t0 = Clock::now();
   for (int i = 0; i < a.count; ++i)
     bus.publish(runtime::PoseSample{1, i, static_cast<double>(a.count), 0.2, 0.3});
+  const double publishing = std::chrono::duration<double>(Clock::now() - t0).count();
   while (took.load() < 0 && Clock::now() - t0 < 60s) std::this_thread::sleep_for(1ms);
   if (took.load() < 0) {
     std::fprintf(stderr, "transport_pingpong: the pong did not report %d samples within 60 s\n",
                  a.count);
     return 3;
   }
-  std::printf("samples_per_s=%.0f samples=%d\n", a.count / took.load(), a.count);
+  std::printf("samples_per_s=%.0f samples=%d publish_rate=%.0f\n", a.count / took.load(), a.count,
+              a.count / publishing);
   return 0;
 }
 

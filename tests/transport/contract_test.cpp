@@ -385,6 +385,44 @@ TEST_P(DdsContract, HistoryDepthBoundsWhatASlowReaderGets) {
   for (size_t i = 1; i < items.size(); ++i) EXPECT_GT(items[i].step, items[i - 1].step);
 }
 
+// Cyclone runs a same-process reader's listener inside dds_write: the bus
+// must still call handlers off the publisher's thread, and a handler that
+// publishes (an echo, as a controller answering a pose does) must neither
+// recurse nor deadlock. Both delivery modes.
+TEST_P(DdsContract, HandlersRunOffThePublishersThreadAndMayPublish) {
+  constexpr int kCount = 200;
+  for (const Delivery mode : {Delivery::listener, Delivery::waitset}) {
+    auto o = options(8, kCount);  // deep enough that the burst overwrites nothing
+    o.delivery = mode;
+    auto pair = make_pair(o);
+    const auto publisher = std::this_thread::get_id();
+    std::atomic<int> on_publisher{0};
+    pair.reader->subscribe(runtime::Handler<runtime::PoseSample>([&](const auto& s) {
+      if (std::this_thread::get_id() == publisher) ++on_publisher;
+      pair.reader->publish(runtime::ActuationSample{s.agent, s.step, s.x, 0.0, 0.0});
+    }));
+    Inbox<runtime::ActuationSample> echoes;
+    pair.writer->subscribe(runtime::Handler<runtime::ActuationSample>([&](const auto& s) {
+      if (std::this_thread::get_id() == publisher) ++on_publisher;
+      echoes.push(s);
+    }));
+    wait_matched(pair.writer, pair.reader, Topic::pose);
+    wait_matched(pair.reader, pair.writer, Topic::actuation);
+    for (int k = 0; k < kCount; ++k)
+      pair.writer->publish(runtime::PoseSample{3, k, 0.25 * k, 0.0, 0.0});
+    ASSERT_TRUE(echoes.wait_for(kCount))
+        << GetParam() << ": " << echoes.size() << " of " << kCount << " echoes arrived, mode "
+        << (mode == Delivery::listener ? "listener" : "waitset") << ", last step "
+        << (echoes.size() > 0 ? echoes.items().back().step : -1);
+    const auto got = echoes.items();
+    for (int k = 0; k < kCount; ++k) {
+      EXPECT_EQ(got[static_cast<std::size_t>(k)].step, k);
+      EXPECT_EQ(got[static_cast<std::size_t>(k)].fx, 0.25 * k);
+    }
+    EXPECT_EQ(on_publisher.load(), 0) << "a handler ran on the publisher's thread";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, DdsContract, ::testing::ValuesIn(dds_vendors()),
                          [](const auto& vendor) { return vendor.param; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DdsContract);

@@ -5,6 +5,7 @@
 //
 //   fastdds_raw_pingpong PROFILE.xml DOMAIN pong SECONDS
 //   fastdds_raw_pingpong PROFILE.xml DOMAIN ping COUNT
+//   fastdds_raw_pingpong PROFILE.xml DOMAIN flood COUNT   (throughput: COUNT poses back to back)
 
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
@@ -24,28 +25,34 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "ActuationSamplePubSubTypes.h"
 #include "PoseSamplePubSubTypes.h"
+#include "ping_chain.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 using Clock = std::chrono::steady_clock;
+
+// Keep-last depth: as smcpc's bench, deep enough that a flood overwrites
+// nothing (ping uses the default 16).
+int g_depth = 16;
 
 template <typename Q>
 void qos(Q& q) {
   q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 16;
+  q.history().depth = g_depth;
+  q.resource_limits().max_samples_per_instance = g_depth;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples = g_depth;
   q.data_sharing().off();
 }
 
@@ -67,8 +74,9 @@ class Listener : public fdds::DataReaderListener {
 
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr,
-                 "usage: fastdds_raw_pingpong PROFILE.xml DOMAIN ping COUNT | pong SECONDS\n");
+    std::fprintf(
+        stderr,
+        "usage: fastdds_raw_pingpong PROFILE.xml DOMAIN ping COUNT | flood COUNT | pong SECONDS\n");
     return 2;
   }
   eprosima::fastrtps::LibrarySettingsAttributes settings;
@@ -83,6 +91,7 @@ int main(int argc, char** argv) {
   }
   auto* p = factory->create_participant(std::atoi(argv[2]), pq);
   const std::string role = argv[3];
+  if (role != "ping") g_depth = 200000;
   fdds::TypeSupport pose_type(new smcpc::msg::PoseSamplePubSubType());
   fdds::TypeSupport act_type(new smcpc::msg::ActuationSamplePubSubType());
   pose_type.register_type(p);
@@ -102,7 +111,19 @@ int main(int argc, char** argv) {
   if (role == "pong") {
     auto* w = pub->create_datawriter(act_topic, wq);
     smcpc::msg::ActuationSample answer;
+    long flooded = 0;
+    Clock::time_point first;
     Listener<smcpc::msg::PoseSample> l([&](const smcpc::msg::PoseSample& s) {
+      if (s.agent() == 1) {  // flood: count; x carries the total
+        if (flooded++ == 0) first = Clock::now();
+        if (flooded != static_cast<long>(s.x())) return;
+        answer.agent(1);
+        answer.step(flooded);
+        answer.fx(std::chrono::duration<double>(Clock::now() - first).count());
+        flooded = 0;
+        w->write(&answer);
+        return;
+      }
       answer.agent(s.agent());
       answer.step(s.step());
       answer.fx(s.x());
@@ -112,15 +133,23 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(argv[4])));
     sub->delete_datareader(r);
   } else {
-    std::mutex m;
-    std::condition_variable cv;
-    long answered = -1;
-    Listener<smcpc::msg::ActuationSample> l([&](const smcpc::msg::ActuationSample& s) {
-      std::lock_guard<std::mutex> lock(m);
-      answered = s.step();
-      cv.notify_one();
-    });
     auto* w = pub->create_datawriter(pose_topic, wq);
+    smcpc::msg::PoseSample ping;
+    smcpc::bench::PingChain chain(
+        [&](long i) {
+          ping.agent(0);
+          ping.step(i);
+          w->write(&ping);
+        },
+        std::atoi(argv[4]));
+    std::atomic<double> took{-1.0};
+    Listener<smcpc::msg::ActuationSample> l([&](const smcpc::msg::ActuationSample& s) {
+      if (s.agent() == 1) {
+        took.store(s.fx());
+      } else {
+        chain.on_answer(s.step());
+      }
+    });
     auto* r = sub->create_datareader(act_topic, rq, &l);
     fdds::PublicationMatchedStatus pm;
     fdds::SubscriptionMatchedStatus sm;
@@ -130,25 +159,26 @@ int main(int argc, char** argv) {
       w->get_publication_matched_status(pm);
       r->get_subscription_matched_status(sm);
     } while ((pm.current_count < 1 || sm.current_count < 1) && Clock::now() < deadline);
-    const int count = std::atoi(argv[4]), warmup = 200;
-    std::vector<double> rtt;
-    smcpc::msg::PoseSample ping;
-    for (int i = 0; i < warmup + count && rc == 0; ++i) {
-      ping.agent(0);
-      ping.step(i);
+    if (role == "flood") {
+      const long n = std::atol(argv[4]);
       const auto t0 = Clock::now();
-      w->write(&ping);
-      std::unique_lock<std::mutex> lock(m);
-      if (!cv.wait_for(lock, std::chrono::seconds(2), [&] { return answered == i; })) rc = 3;
-      if (i >= warmup)
-        rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    }
-    if (rc == 0) {
-      std::sort(rtt.begin(), rtt.end());
-      std::printf("rtt_median_us=%.1f rtt_p99_us=%.1f samples=%zu\n", rtt[rtt.size() / 2],
-                  rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)], rtt.size());
+      ping.agent(1);
+      ping.x(static_cast<double>(n));
+      for (long i = 0; i < n; ++i) {
+        ping.step(i);
+        w->write(&ping);
+      }
+      while (took.load() < 0 && Clock::now() - t0 < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (took.load() > 0) {
+        std::printf("samples_per_s=%.0f samples=%ld\n", static_cast<double>(n) / took.load(), n);
+      } else {
+        rc = 3;
+      }
+    } else if (chain.run(std::chrono::milliseconds(2000))) {
+      chain.print();
     } else {
-      std::fprintf(stderr, "no answer within 2 s\n");
+      rc = 3;
     }
     sub->delete_datareader(r);
   }

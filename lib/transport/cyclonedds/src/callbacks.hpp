@@ -1,6 +1,6 @@
 #pragma once
-// The listener callbacks of CycloneDdsBus. Data is not delivered here (see
-// readers.cpp): these only report endpoints that will never match.
+// The listener callbacks of CycloneDdsBus: data available (listener
+// delivery, see readers.cpp) and endpoints that will never match.
 
 #include <dds/dds.h>
 
@@ -16,6 +16,11 @@
 namespace smcpc::transport {
 
 struct CycloneDdsBus::Callbacks {
+  template <typename T>
+  static void data_available(dds_entity_t, void* arg) {
+    static_cast<CycloneDdsBus*>(arg)->on_data_available(cyclonedds::WireTraits<T>::topic);
+  }
+
   // An endpoint that never matches because of its QoS (e.g. another vendor's
   // or build's reliability or deadline) would otherwise just stay silent.
   template <typename T>

@@ -11,6 +11,7 @@
 #include "participant.hpp"
 #include "qos.hpp"
 #include "rate_limiter.hpp"
+#include "write_scope.hpp"
 
 namespace smcpc::transport {
 
@@ -41,6 +42,10 @@ CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)
                                "cyclonedds: cannot create a waitset");
   cyclonedds::check(dds_waitset_attach(waitset_, waitset_, kWakeUp),
                     "cyclonedds: cannot attach the waitset to itself");
+  deferred_ = cyclonedds::check(dds_create_guardcondition(participant_->handle()),
+                                "cyclonedds: cannot create a guard condition");
+  cyclonedds::check(dds_waitset_attach(waitset_, deferred_, kDeferred),
+                    "cyclonedds: cannot attach the guard condition");
 }
 
 CycloneDdsBus::~CycloneDdsBus() {
@@ -77,6 +82,7 @@ template <typename T>
 void CycloneDdsBus::write_sample(const T& sample) {
   const Topic t = cyclonedds::WireTraits<T>::topic;
   const auto wire = cyclonedds::to_wire(sample);
+  const cyclonedds::WriteScope scope;
   const dds_return_t rc = dds_write(writers_[index(t)], &wire);
   if (rc < 0) note_write_failure(t, rc);
 }

@@ -1,12 +1,14 @@
 // CycloneDdsBus: readers and the delivery thread.
 //
-// Why a thread of our own rather than a data-available listener: Cyclone
+// Why a thread of our own as well as a data-available listener: Cyclone
 // delivers to a reader of the same process synchronously inside dds_write and
 // calls its listener right there, so a slow or blocked handler would stall
 // the publisher (two buses of one process, as in the contract tests, or a
-// process subscribing to what it publishes). A waitset over read conditions
-// leaves dds_write with a cheap trigger, and the keep-last history bounds
-// what piles up meanwhile.
+// process subscribing to what it publishes), and a handler that publishes
+// would recurse. Such samples wait in the reader's history for the delivery
+// thread; samples from other processes are delivered on the receive thread
+// (listener mode) or also by the delivery thread (waitset mode, a read
+// condition per reader).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -23,6 +25,7 @@
 #include "qos.hpp"
 #include "rate_limiter.hpp"
 #include "smcpc/transport/cyclonedds_bus.hpp"
+#include "write_scope.hpp"
 
 namespace smcpc::transport {
 
@@ -105,12 +108,23 @@ template <typename T>
 void CycloneDdsBus::create_reader() {
   const Topic t = cyclonedds::WireTraits<T>::topic;
   const auto qos = cyclonedds::make_qos(t, options().qos[t]);
+  const bool listen = options().delivery == Delivery::listener;
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_requested_incompatible_qos(listener, &Callbacks::requested_incompatible_qos<T>);
+  if (listen) dds_lset_data_available(listener, &Callbacks::data_available<T>);
+  // Published before the reader exists: its listener may fire at once.
   const dds_entity_t reader =
       dds_create_reader(participant_->handle(), topics_[index(t)], qos.get(), listener);
   dds_delete_listener(listener);  // the reader keeps a copy
   cyclonedds::check(reader, cyclonedds::cannot("create the reader of", t));
+  if (listen) {
+    readers_[index(t)].store(reader, std::memory_order_release);
+    // Samples that arrived before the store above found no reader to
+    // drain: the delivery thread takes them (not this subscriber's thread).
+    deferred_topics_.fetch_or(1U << index(t), std::memory_order_acq_rel);
+    dds_set_guardcondition(deferred_, true);
+    return;
+  }
   // Triggered while the reader holds any sample, so no wake-up is lost.
   const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
   const dds_return_t rc =
@@ -146,14 +160,39 @@ void CycloneDdsBus::run_delivery() {
     const auto count = std::min(static_cast<std::size_t>(n), triggered.size());
     for (std::size_t i = 0; i < count; ++i) {
       if (triggered[i] == kWakeUp || closing_.load(std::memory_order_acquire)) continue;
-      drain(static_cast<Topic>(triggered[i]));
+      if (triggered[i] == kDeferred) {
+        drain_deferred();
+      } else {
+        drain(static_cast<Topic>(triggered[i]));
+      }
     }
+  }
+}
+
+void CycloneDdsBus::on_data_available(Topic topic) {
+  if (closing_.load(std::memory_order_acquire)) return;
+  if (cyclonedds::inside_write()) {
+    deferred_topics_.fetch_or(1U << index(topic), std::memory_order_acq_rel);
+    dds_set_guardcondition(deferred_, true);
+    return;
+  }
+  drain(topic);
+}
+
+void CycloneDdsBus::drain_deferred() {
+  // Lowered before the topics are taken: a topic deferred from here on
+  // raises it again, so none is left behind.
+  dds_set_guardcondition(deferred_, false);
+  const unsigned topics = deferred_topics_.exchange(0, std::memory_order_acq_rel);
+  for (const Topic t : kAllTopics) {
+    if ((topics & (1U << index(t))) != 0) drain(t);
   }
 }
 
 void CycloneDdsBus::drain(Topic topic) {
   const dds_entity_t reader = readers_[index(topic)].load(std::memory_order_acquire);
   if (reader <= 0) return;
+  const std::lock_guard<std::mutex> lock(drain_mutex_[index(topic)]);
   try {
     switch (topic) {
       case Topic::pose:

@@ -5,6 +5,7 @@
 // renamed. Everything here is validated by load_scenario() before it is returned.
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -99,10 +100,18 @@ struct Pose {
   double phi = 0.0;  ///< [rad]
 };
 
+/// The true body where it differs from the controller's model (plant.model:
+/// table only); unset: the agent's mass / inertia.
+struct BodyOverride {
+  std::optional<double> mass;     ///< [kg], > 0
+  std::optional<double> inertia;  ///< [kg m^2], > 0
+};
+
 struct Agent {
   std::string name;
-  double mass = 0.0;       ///< [kg], > 0
+  double mass = 0.0;       ///< [kg], > 0 (the controller's model, and the plant's unless overridden)
   double inertia = 0.0;    ///< [kg m^2], > 0
+  BodyOverride plant;      ///< agents[*].plant: the true body on the table
   int sensor_delay = 0;    ///< s_i [steps]
   int actuator_delay = 0;  ///< a_i [steps]
   Pose initial;
@@ -110,6 +119,69 @@ struct Agent {
   std::vector<std::string> neighbors;  ///< agents whose predictions this one uses
   ControllerConfig controller;         ///< defaults merged with agents[*].controller
   SourceMark mark;
+};
+
+/// One valve of an ABS (plant.thrusters replaces the paper's layout).
+struct ThrusterConfig {
+  std::array<double, 2> position{0.0, 0.0};   ///< body frame [m]
+  std::array<double, 2> direction{1.0, 0.0};  ///< unit vector, body frame, force on the body
+  double force = 0.25;                        ///< [N] when open, > 0
+  double min_pulse = 0.005;                   ///< [s], >= 0, shortest opening
+  SourceMark mark;
+};
+
+/// Seeded disturbances of the table physics; all off by default.
+struct DisturbanceConfig {
+  std::array<double, 2> constant_force{0.0, 0.0};  ///< inertial [N] (table tilt)
+  double constant_torque = 0.0;                    ///< [N m]
+  double random_force = 0.0;  ///< std dev [N] of an inertial force held over each period (dust)
+  double thrust_error = 0.0;  ///< std dev of each valve's relative thrust error, drawn once
+  std::uint64_t seed = 1;
+};
+
+/// The motion-capture model: what the relay sends to the sensor gateway.
+struct ViconConfig {
+  double rate = 100.0;          ///< capture rate [Hz], > 0
+  Vec3 noise{0.0, 0.0, 0.0};    ///< std dev [m, m, rad], >= 0
+  double dropout = 0.0;         ///< probability of an occluded frame, in [0, 1)
+  std::uint64_t seed = 2;
+};
+
+enum class PlantModel {
+  discrete,  ///< the exact discrete model of section 3.3 (equivalence checks)
+  table,     ///< rigid-body physics with valves as pulses (lib/devices)
+};
+
+struct PlantConfig {
+  PlantModel model = PlantModel::discrete;
+  int substeps = 10;                      ///< RK4 sub-steps per period, >= 10
+  std::vector<ThrusterConfig> thrusters;  ///< empty: the paper's six-valve layout
+  DisturbanceConfig disturbance;
+  ViconConfig vicon;
+};
+
+/// A UDP address.
+struct UdpEndpoint {
+  std::string host = "127.0.0.1";  ///< IPv4 dotted quad
+  int port = 0;                    ///< 1..65535
+};
+
+/// One actuator-gateway process and the boards (agents) it drives.
+struct ActuatorGatewayConfig {
+  std::string name;
+  std::vector<std::string> agents;
+  SourceMark mark;
+};
+
+struct DevicesConfig {
+  UdpEndpoint plant{"127.0.0.1", 47100};           ///< the boards: valve frames go here
+  UdpEndpoint sensor_gateway{"127.0.0.1", 47101};  ///< the relay sends pose frames here
+  /// Steps without a fresh command after which a gateway closes every valve.
+  int fail_safe_steps = 3;
+  /// Lockstep only: resend an unacknowledged frame after this long [s].
+  double resend_timeout = 0.02;
+  /// Empty: one gateway per agent, named after it.
+  std::vector<ActuatorGatewayConfig> actuator_gateways;
 };
 
 struct Scenario {
@@ -120,6 +192,8 @@ struct Scenario {
   std::vector<Cloud> clouds;
   std::vector<Link> links;
   std::vector<Agent> agents;
+  PlantConfig plant;
+  DevicesConfig devices;
 
   /// Index of an agent by name, or -1.
   int agent_index(const std::string& agent_name) const;

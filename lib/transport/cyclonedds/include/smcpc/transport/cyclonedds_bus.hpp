@@ -26,10 +26,15 @@ class RateLimiter;
 std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options);
 
 /// One participant with a writer per topic (created at construction) and a
-/// reader per subscribed topic. Handlers run on one delivery thread per bus
-/// (started with the first subscription), never on the publisher's thread:
+/// reader per subscribed topic.
+///
+/// Delivery::listener (default): a sample from another process is handed to
+/// the handlers on Cyclone's receive thread, from a data-available listener.
 /// Cyclone delivers to readers of the same process synchronously inside
-/// dds_write, and a listener would run the handler there.
+/// dds_write, so a sample written by this process (any bus of it) is handed
+/// to the bus's delivery thread instead: a handler never runs on a
+/// publisher's thread, and a handler that publishes cannot recurse.
+/// Delivery::waitset: every sample goes through the delivery thread.
 class CycloneDdsBus final : public DdsBus {
  public:
   explicit CycloneDdsBus(const DdsOptions& options);
@@ -57,8 +62,11 @@ class CycloneDdsBus final : public DdsBus {
 
  private:
   using Entity = std::int32_t;  // dds_entity_t
-  // The waitset's attach value of its own trigger; readers get their topic.
+  // The waitset's attach values of its own trigger and of the guard that
+  // listener mode raises for samples it leaves to the delivery thread;
+  // readers' conditions (waitset mode) get their topic.
   static constexpr std::intptr_t kWakeUp = -1;
+  static constexpr std::intptr_t kDeferred = -2;
 
   template <typename T>
   void write_sample(const T& sample);
@@ -71,6 +79,10 @@ class CycloneDdsBus final : public DdsBus {
   void drain(Topic topic);
   template <typename T>
   void drain(Entity reader);
+  // Listener mode: drain at once, or leave it to the delivery thread when
+  // Cyclone calls from inside a dds_write of this process.
+  void on_data_available(Topic topic);
+  void drain_deferred();
   // Cyclone's listener callbacks, defined next to the vendor types they take.
   struct Callbacks;
   void note_write_failure(Topic topic, std::int32_t rc);
@@ -81,7 +93,12 @@ class CycloneDdsBus final : public DdsBus {
   // Written by open_reader() on a subscriber's thread, read by
   // matched_writers() and the delivery thread.
   std::array<std::atomic<Entity>, kAllTopics.size()> readers_{};
-  Entity waitset_ = 0;         // every reader's read condition, and itself to wake up
+  Entity waitset_ = 0;   // itself to wake up; the deferred guard or every reader's read condition
+  Entity deferred_ = 0;  // guard condition raised when deferred_topics_ is non-empty
+  std::atomic<unsigned> deferred_topics_{0};  // bit per topic left to the delivery thread
+  // One drain at a time per topic (the receive thread and the delivery
+  // thread may both drain in listener mode): takes and handlers stay in order.
+  std::array<std::mutex, kAllTopics.size()> drain_mutex_;
   std::mutex delivery_mutex_;  // starting the delivery thread
   std::thread delivery_;
   // Set by the destructor; the delivery thread then stops, and a failing
