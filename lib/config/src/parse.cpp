@@ -5,13 +5,15 @@
 #include <cstddef>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <string_view>
+#include <utility>
 
 namespace smcpc::config::detail {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {"name",  "timing",     "transport", "clouds",
-                                         "links", "controller", "agents"};
+constexpr std::string_view kTopKeys[] = {"name",       "timing", "transport", "clouds", "links",
+                                         "controller", "agents", "plant",     "devices"};
 constexpr std::string_view kTimingKeys[] = {"sample_time", "duration", "clock"};
 constexpr std::string_view kClocks[] = {"lockstep", "realtime"};
 constexpr std::string_view kTransportKeys[] = {"vendor", "domain_id", "qos"};
@@ -29,9 +31,21 @@ constexpr std::string_view kHorizonKeys[] = {"Nu", "Ny"};
 constexpr std::string_view kObserverKeys[] = {"kind", "process_noise", "measurement_noise",
                                               "poles"};
 constexpr std::string_view kObserverKinds[] = {"kalman", "poles"};
-constexpr std::string_view kAgentKeys[] = {"name",         "mass",           "inertia",
-                                           "sensor_delay", "actuator_delay", "initial",
-                                           "reference",    "neighbors",      "controller"};
+constexpr std::string_view kAgentKeys[] = {
+    "name",    "mass",      "inertia",   "plant",     "sensor_delay", "actuator_delay",
+    "initial", "reference", "neighbors", "controller"};
+constexpr std::string_view kBodyKeys[] = {"mass", "inertia"};
+constexpr std::string_view kPlantKeys[] = {"model", "substeps", "thrusters", "disturbance",
+                                           "vicon"};
+constexpr std::string_view kPlantModels[] = {"discrete", "table"};
+constexpr std::string_view kThrusterKeys[] = {"position", "direction", "force", "min_pulse"};
+constexpr std::string_view kDisturbanceKeys[] = {"constant_force", "constant_torque",
+                                                 "random_force", "thrust_error", "seed"};
+constexpr std::string_view kViconKeys[] = {"rate", "noise", "dropout", "seed"};
+constexpr std::string_view kDevicesKeys[] = {"plant", "sensor_gateway", "fail_safe_steps",
+                                             "resend_timeout", "actuator_gateways"};
+constexpr std::string_view kEndpointKeys[] = {"host", "port"};
+constexpr std::string_view kGatewayKeys[] = {"name", "agents"};
 constexpr std::string_view kAxes[] = {"x", "y", "phi"};
 constexpr std::string_view kReferenceKinds[] = {"constant", "ramp", "step", "sine"};
 constexpr std::string_view kRampKeys[] = {"start", "rate", "until"};
@@ -40,6 +54,47 @@ constexpr std::string_view kSineKeys[] = {"offset", "amplitude", "period", "phas
 
 /// Relative tolerance for "duration is a whole number of steps".
 constexpr double kStepTolerance = 1e-9;
+
+/// RK4 sub-steps per sample period below which the table physics is too coarse.
+constexpr int kMinSubsteps = 10;
+
+/// A planar body needs at least n + 1 = 4 one-sided (on/off) thrusters to
+/// positively span its 3-dimensional wrench space. Whether a given layout does
+/// is decided by smcpc::devices::validate_layout (lib/devices), which also caps
+/// the count; lib/config does not depend on lib/devices, so the consumer that
+/// builds the plant from plant.thrusters must call it.
+constexpr std::size_t kMinThrusters = 4;
+
+/// How far a thruster direction's length may be from 1 (it is then normalised,
+/// since lib/devices requires unit length to 1e-9).
+constexpr double kUnitTolerance = 1e-6;
+
+// A dotted-quad IPv4 address: four decimal parts 0..255, without leading zeros
+// (which some parsers read as octal), as inet_pton(AF_INET) accepts.
+bool is_ipv4(std::string_view text) {
+  int parts = 0;
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t start = i;
+    int value = 0;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9' && i - start < 3) {
+      value = value * 10 + (text[i] - '0');
+      ++i;
+    }
+    const std::size_t digits = i - start;
+    if (digits == 0 || value > 255 || (digits > 1 && text[start] == '0')) {
+      return false;
+    }
+    ++parts;
+    if (i == text.size()) {
+      return parts == 4;
+    }
+    if (text[i] != '.' || parts == 4) {
+      return false;
+    }
+    ++i;
+  }
+}
 
 std::string show(double value) {
   std::ostringstream out;
@@ -88,6 +143,12 @@ class Parser {
     }
     if (const Cursor* agents = top->require("agents")) {
       read_agents(*agents, defaults, out);
+    }
+    if (const Cursor* plant = top->find("plant")) {
+      read_plant(*plant, out.scenario.plant);
+    }
+    if (const Cursor* devices = top->find("devices")) {
+      read_devices(*devices, out);
     }
     return out;
   }
@@ -463,6 +524,9 @@ class Parser {
       if (const Cursor* c = m->require("inertia")) {
         agent.inertia = r_.number(*c, Sign::positive, "kg m^2").value_or(0.0);
       }
+      if (const Cursor* c = m->find("plant")) {
+        read_body(*c, agent.plant);
+      }
       if (const Cursor* c = m->require("sensor_delay")) {
         agent.sensor_delay = r_.steps(*c).value_or(0);
       }
@@ -502,6 +566,249 @@ class Parser {
         out.scenario.agents.push_back(std::move(agent));
         out.agents.push_back(std::move(marks));
       }
+    }
+  }
+
+  void read_body(const Cursor& at, BodyOverride& body) {
+    const std::optional<MapView> m = r_.map(at, kBodyKeys);
+    if (!m) {
+      return;
+    }
+    if (const Cursor* c = m->find("mass")) {
+      body.mass = r_.number(*c, Sign::positive, "kg");
+    }
+    if (const Cursor* c = m->find("inertia")) {
+      body.inertia = r_.number(*c, Sign::positive, "kg m^2");
+    }
+  }
+
+  void read_plant(const Cursor& at, PlantConfig& plant) {
+    const std::optional<MapView> m = r_.map(at, kPlantKeys);
+    if (!m) {
+      return;
+    }
+    if (const Cursor* c = m->find("model")) {
+      if (const auto model = r_.keyword(*c, kPlantModels)) {
+        plant.model = *model == "table" ? PlantModel::table : PlantModel::discrete;
+      }
+    }
+    if (const Cursor* c = m->find("substeps")) {
+      plant.substeps = r_.integer(*c, kMinSubsteps, INT_MAX).value_or(plant.substeps);
+    }
+    if (const Cursor* c = m->find("thrusters")) {
+      read_thrusters(*c, plant.thrusters);
+    }
+    if (const Cursor* c = m->find("disturbance")) {
+      read_disturbance(*c, plant.disturbance);
+    }
+    if (const Cursor* c = m->find("vicon")) {
+      read_vicon(*c, plant.vicon);
+    }
+  }
+
+  // The list replaces the paper's layout as a whole; position and direction
+  // are required since no default for them would be what the author meant.
+  void read_thrusters(const Cursor& at, std::vector<ThrusterConfig>& thrusters) {
+    const auto list = r_.list(at, "a list of at least 4 thrusters");
+    if (!list) {
+      return;
+    }
+    if (list->size() < kMinThrusters) {
+      r_.fail(at, "expected at least " + std::to_string(kMinThrusters) +
+                      " thrusters (on/off valves need n + 1 = 4 to positively span the wrench "
+                      "space f_xb, f_yb, f_T; omit the key for the paper's six-valve layout), got " +
+                      std::to_string(list->size()));
+    }
+    for (const Cursor& element : *list) {
+      const std::optional<MapView> m = r_.map(element, kThrusterKeys);
+      if (!m) {
+        continue;
+      }
+      ThrusterConfig t;
+      t.mark = r_.mark(element);
+      if (const Cursor* c = m->require("position")) {
+        if (const auto p = r_.numbers(*c, 2, Sign::any, "m")) {
+          t.position = {(*p)[0], (*p)[1]};
+        }
+      }
+      if (const Cursor* c = m->require("direction")) {
+        if (const auto d = r_.numbers(*c, 2, Sign::any)) {
+          const double length = std::hypot((*d)[0], (*d)[1]);
+          if (std::abs(length - 1.0) <= kUnitTolerance) {
+            t.direction = {(*d)[0] / length, (*d)[1] / length};
+          } else {
+            r_.fail(*c, "must be a unit vector, its length is " + show(length) + " (allowed: 1 +/- " +
+                            show(kUnitTolerance) + ")");
+          }
+        }
+      }
+      if (const Cursor* c = m->find("force")) {
+        t.force = r_.number(*c, Sign::positive, "N").value_or(t.force);
+      }
+      if (const Cursor* c = m->find("min_pulse")) {
+        t.min_pulse = r_.number(*c, Sign::non_negative, "s").value_or(t.min_pulse);
+      }
+      thrusters.push_back(std::move(t));
+    }
+  }
+
+  void read_disturbance(const Cursor& at, DisturbanceConfig& d) {
+    const std::optional<MapView> m = r_.map(at, kDisturbanceKeys);
+    if (!m) {
+      return;
+    }
+    if (const Cursor* c = m->find("constant_force")) {
+      if (const auto f = r_.numbers(*c, 2, Sign::any, "N")) {
+        d.constant_force = {(*f)[0], (*f)[1]};
+      }
+    }
+    if (const Cursor* c = m->find("constant_torque")) {
+      d.constant_torque = r_.number(*c, Sign::any, "N m").value_or(d.constant_torque);
+    }
+    if (const Cursor* c = m->find("random_force")) {
+      d.random_force = r_.number(*c, Sign::non_negative, "N").value_or(d.random_force);
+    }
+    if (const Cursor* c = m->find("thrust_error")) {
+      d.thrust_error = r_.number(*c, Sign::non_negative).value_or(d.thrust_error);
+    }
+    if (const Cursor* c = m->find("seed")) {
+      d.seed = r_.unsigned_integer(*c).value_or(d.seed);
+    }
+  }
+
+  void read_vicon(const Cursor& at, ViconConfig& v) {
+    const std::optional<MapView> m = r_.map(at, kViconKeys);
+    if (!m) {
+      return;
+    }
+    if (const Cursor* c = m->find("rate")) {
+      v.rate = r_.number(*c, Sign::positive, "Hz").value_or(v.rate);
+    }
+    if (const Cursor* c = m->find("noise")) {
+      v.noise = r_.vec3(*c, Sign::non_negative, "m, m, rad").value_or(v.noise);
+    }
+    if (const Cursor* c = m->find("dropout")) {
+      if (const auto p = r_.number(*c, Sign::any)) {
+        if (*p >= 0.0 && *p < 1.0) {
+          v.dropout = *p;
+        } else {
+          r_.fail(*c, "expected a probability in [0, 1), got " + Reader::describe(c->node));
+        }
+      }
+    }
+    if (const Cursor* c = m->find("seed")) {
+      v.seed = r_.unsigned_integer(*c).value_or(v.seed);
+    }
+  }
+
+  /// Where an endpoint's port was given, if it was, and whether it read cleanly.
+  struct EndpointRead {
+    bool ok = true;
+    std::optional<Cursor> port;
+  };
+
+  // Reads the keys present onto `endpoint` (its defaults stay for the others).
+  EndpointRead read_endpoint(const Cursor& at, UdpEndpoint& endpoint) {
+    EndpointRead read;
+    const std::optional<MapView> m = r_.map(at, kEndpointKeys);
+    if (!m) {
+      read.ok = false;
+      return read;
+    }
+    if (const Cursor* c = m->find("host")) {
+      if (c->node.IsScalar() && is_ipv4(c->node.Scalar())) {
+        endpoint.host = c->node.Scalar();
+      } else {
+        r_.fail(*c, "expected an IPv4 address as a dotted quad (such as 127.0.0.1), got " +
+                        Reader::describe(c->node));
+        read.ok = false;
+      }
+    }
+    if (const Cursor* c = m->find("port")) {
+      const auto port = r_.integer(*c, 1, 65535);
+      endpoint.port = port.value_or(endpoint.port);
+      read.ok = read.ok && port.has_value();
+      read.port = *c;
+    }
+    return read;
+  }
+
+  void read_devices(const Cursor& at, ParsedScenario& out) {
+    const std::optional<MapView> m = r_.map(at, kDevicesKeys);
+    if (!m) {
+      return;
+    }
+    DevicesConfig& devices = out.scenario.devices;
+    EndpointRead plant;
+    EndpointRead sensor;
+    if (const Cursor* c = m->find("plant")) {
+      plant = read_endpoint(*c, devices.plant);
+    }
+    if (const Cursor* c = m->find("sensor_gateway")) {
+      sensor = read_endpoint(*c, devices.sensor_gateway);
+    }
+    // Both processes receive on their port: on one host they cannot share it.
+    // The defaults differ, so at least one of the two ports was given.
+    if (plant.ok && sensor.ok && devices.plant.host == devices.sensor_gateway.host &&
+        devices.plant.port == devices.sensor_gateway.port && (plant.port || sensor.port)) {
+      const bool at_sensor = sensor.port.has_value();
+      const Cursor& here = at_sensor ? *sensor.port : *plant.port;
+      const std::optional<Cursor>& other_port = at_sensor ? plant.port : sensor.port;
+      const std::string other = at_sensor ? "devices.plant.port" : "devices.sensor_gateway.port";
+      const std::string other_where =
+          other_port ? other + " (line " + std::to_string(r_.mark(*other_port).line) + ")"
+                     : "the default " + other;
+      r_.fail(here, "port " + std::to_string(devices.plant.port) + " is also " + other_where +
+                        " on the same host " + devices.plant.host +
+                        "; the plant and the sensor gateway need different ports when their "
+                        "hosts are equal");
+    }
+    if (const Cursor* c = m->find("fail_safe_steps")) {
+      devices.fail_safe_steps = r_.integer(*c, 1, INT_MAX).value_or(devices.fail_safe_steps);
+    }
+    if (const Cursor* c = m->find("resend_timeout")) {
+      devices.resend_timeout = r_.number(*c, Sign::positive, "s").value_or(devices.resend_timeout);
+    }
+    if (const Cursor* c = m->find("actuator_gateways")) {
+      out.devices.gateways_given = true;
+      out.devices.gateways = r_.mark(*m->find_key("actuator_gateways"));
+      read_gateways(*c, out);
+    }
+  }
+
+  // Every gateway that is a map is kept, even with a bad name, so that its
+  // agents do not also show up as missing from every gateway.
+  void read_gateways(const Cursor& at, ParsedScenario& out) {
+    const auto list = r_.list(at, "a list of actuator gateways");
+    if (!list) {
+      return;
+    }
+    for (const Cursor& element : *list) {
+      const std::optional<MapView> m = r_.map(element, kGatewayKeys);
+      if (!m) {
+        continue;
+      }
+      ActuatorGatewayConfig gateway;
+      GatewayMarks marks;
+      gateway.mark = r_.mark(element);
+      if (const Cursor* name = m->require("name")) {
+        if (const auto n = r_.name(*name)) {
+          gateway.name = *n;
+          marks.name = r_.mark(*name);
+          marks.name_ok = true;
+        }
+      }
+      if (const Cursor* c = m->require("agents")) {
+        if (c->node.IsSequence() && c->node.size() == 0) {
+          r_.fail(*c, "expected a non-empty list of agent names, got an empty list");
+        }
+        marks.agents = read_names(*c, "a non-empty list of agent names");
+        for (const NameRef& agent : marks.agents) {
+          gateway.agents.push_back(agent.name);
+        }
+      }
+      out.scenario.devices.actuator_gateways.push_back(std::move(gateway));
+      out.devices.actuator_gateways.push_back(std::move(marks));
     }
   }
 

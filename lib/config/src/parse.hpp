@@ -37,12 +37,25 @@ struct LinkMarks {
   bool delay_ok = false;
 };
 
+struct GatewayMarks {
+  SourceMark name;
+  bool name_ok = false;  ///< read without error (else the gateway's name is empty)
+  std::vector<NameRef> agents;
+};
+
+struct DevicesMarks {
+  bool gateways_given = false;  ///< devices.actuator_gateways is in the file
+  SourceMark gateways;          ///< its key
+  std::vector<GatewayMarks> actuator_gateways;
+};
+
 /// A Scenario with, parallel to its lists, where its cross-references sit.
 struct ParsedScenario {
   Scenario scenario;
   std::vector<AgentMarks> agents;
   std::vector<CloudMarks> clouds;
   std::vector<LinkMarks> links;
+  DevicesMarks devices;  ///< actuator_gateways parallel to scenario.devices'
 };
 
 ParsedScenario parse_scenario(Reader& reader, const Cursor& root, const std::string& default_name);

@@ -305,6 +305,23 @@ std::optional<int> Reader::integer(const Cursor& at, int lo, int hi) {
   return static_cast<int>(value);
 }
 
+std::optional<std::uint64_t> Reader::unsigned_integer(const Cursor& at) {
+  std::uint64_t value = 0;
+  bool ok = at.node.IsScalar() && numeric_tag(at.node);
+  if (ok) {
+    // from_chars on an unsigned type refuses a leading '-'.
+    const std::string_view digits = without_plus(at.node.Scalar());
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    ok = ec == std::errc{} && end == digits.data() + digits.size();
+  }
+  if (!ok) {
+    fail(at, "expected a non-negative integer (at most 18446744073709551615), got " +
+                 describe(at.node));
+    return std::nullopt;
+  }
+  return value;
+}
+
 std::optional<bool> Reader::boolean(const Cursor& at) {
   // YAML 1.2 core schema only: yes/no/on/off are strings there.
   if (at.node.IsScalar() && at.node.Tag() == "?") {

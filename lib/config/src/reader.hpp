@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -121,6 +122,8 @@ class Reader {
   std::optional<int> steps(const Cursor& at);
   /// An integer in [lo, hi].
   std::optional<int> integer(const Cursor& at, int lo, int hi);
+  /// A non-negative integer up to 2^64 - 1 (a random seed).
+  std::optional<std::uint64_t> unsigned_integer(const Cursor& at);
   std::optional<bool> boolean(const Cursor& at);
   /// A name: a non-empty string without '.', which would break --set paths.
   std::optional<std::string> name(const Cursor& at);
