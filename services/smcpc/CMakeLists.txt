@@ -5,5 +5,5 @@ add_executable(smcpc
   load_scenario.cpp
   main.cpp
   simulate.cpp)
-target_link_libraries(smcpc PRIVATE smcpc_runtime smcpc_transport_inprocess smcpc_config
+target_link_libraries(smcpc PRIVATE smcpc_service smcpc_runtime smcpc_transport_inprocess smcpc_config
                                     spdlog::spdlog smcpc_warnings)

@@ -1,22 +1,11 @@
 #include "load_scenario.hpp"
 
-#include <iostream>
-
-#include "smcpc/config/load.hpp"
+#include "scenario_loading.hpp"
 
 namespace smcpc::cli {
 
 std::optional<config::Scenario> load_or_report(const Args& args) {
-  try {
-    return config::load_scenario(args.config, args.overrides);
-  } catch (const config::ConfigError& e) {
-    std::cerr << e.what();
-    const std::string text = e.what();
-    if (!text.empty() && text.back() != '\n') std::cerr << '\n';
-    std::cerr << "smcpc: the configuration has " << e.diagnostics().size()
-              << " error(s); nothing was run\n";
-    return std::nullopt;
-  }
+  return service::load_or_report(args.config, args.overrides, "smcpc");
 }
 
 }  // namespace smcpc::cli

@@ -31,9 +31,9 @@ constexpr std::string_view kHorizonKeys[] = {"Nu", "Ny"};
 constexpr std::string_view kObserverKeys[] = {"kind", "process_noise", "measurement_noise",
                                               "poles"};
 constexpr std::string_view kObserverKinds[] = {"kalman", "poles"};
-constexpr std::string_view kAgentKeys[] = {
-    "name",    "mass",      "inertia",   "plant",     "sensor_delay", "actuator_delay",
-    "initial", "reference", "neighbors", "controller"};
+constexpr std::string_view kAgentKeys[] = {"name",         "mass",           "inertia", "plant",
+                                           "sensor_delay", "actuator_delay", "initial", "reference",
+                                           "neighbors",    "controller"};
 constexpr std::string_view kBodyKeys[] = {"mass", "inertia"};
 constexpr std::string_view kPlantKeys[] = {"model", "substeps", "thrusters", "disturbance",
                                            "vicon"};
@@ -614,10 +614,11 @@ class Parser {
       return;
     }
     if (list->size() < kMinThrusters) {
-      r_.fail(at, "expected at least " + std::to_string(kMinThrusters) +
-                      " thrusters (on/off valves need n + 1 = 4 to positively span the wrench "
-                      "space f_xb, f_yb, f_T; omit the key for the paper's six-valve layout), got " +
-                      std::to_string(list->size()));
+      r_.fail(at,
+              "expected at least " + std::to_string(kMinThrusters) +
+                  " thrusters (on/off valves need n + 1 = 4 to positively span the wrench "
+                  "space f_xb, f_yb, f_T; omit the key for the paper's six-valve layout), got " +
+                  std::to_string(list->size()));
     }
     for (const Cursor& element : *list) {
       const std::optional<MapView> m = r_.map(element, kThrusterKeys);
@@ -637,8 +638,8 @@ class Parser {
           if (std::abs(length - 1.0) <= kUnitTolerance) {
             t.direction = {(*d)[0] / length, (*d)[1] / length};
           } else {
-            r_.fail(*c, "must be a unit vector, its length is " + show(length) + " (allowed: 1 +/- " +
-                            show(kUnitTolerance) + ")");
+            r_.fail(*c, "must be a unit vector, its length is " + show(length) +
+                            " (allowed: 1 +/- " + show(kUnitTolerance) + ")");
           }
         }
       }

@@ -145,7 +145,8 @@ Cursor Cursor::element(std::size_t index) const {
   Cursor c{list[index], path, display, list.Mark()};
   c.path.push_back(std::to_string(index));
   const YAML::Node& element = c.node;
-  if (element.IsMap() && element["name"] && element["name"].IsScalar()) {
+  if (element.IsMap() && element["name"] && element["name"].IsScalar() &&
+      !element["name"].Scalar().empty()) {
     c.display += "." + element["name"].Scalar();
   } else {
     c.display += "[" + std::to_string(index) + "]";

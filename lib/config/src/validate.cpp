@@ -56,6 +56,7 @@ class Validator {
     collect_edges();
     check_prediction_rows();
     check_zero_delay_loops();
+    check_gateways();
   }
 
  private:
@@ -367,6 +368,72 @@ class Validator {
                  sources +
                  "), so each would wait for the other within one step; every loop must carry at "
                  "least one step of delay; make one of these delays >= 1");
+  }
+
+  // devices.actuator_gateways: unique names, known agents, each agent on one
+  // gateway, and (the list being given) every agent on some gateway.
+  void check_gateways() {
+    const std::vector<ActuatorGatewayConfig>& gateways = s_.devices.actuator_gateways;
+    const std::vector<GatewayMarks>& marks = p_.devices.actuator_gateways;
+    std::map<std::string, std::size_t, std::less<>> by_name;
+    std::vector<int> gateway_of(s_.agents.size(), -1);
+    std::vector<SourceMark> placed_at(s_.agents.size());
+    for (std::size_t g = 0; g < gateways.size(); ++g) {
+      const std::string label = gateway_label(g);
+      if (marks[g].name_ok) {
+        const auto [it, inserted] = by_name.emplace(gateways[g].name, g);
+        if (!inserted) {
+          d_.error(marks[g].name, "duplicate actuator gateway name '" + gateways[g].name +
+                                      "' (first at " +
+                                      line_of(marks[it->second].name, marks[g].name) + ")");
+        }
+      }
+      for (const NameRef& entry : marks[g].agents) {
+        const auto it = agent_.find(entry.name);
+        if (it == agent_.end()) {
+          d_.error(entry.mark, label + " lists unknown agent '" + entry.name + "'" +
+                                   did_you_mean(entry.name, agent_names_) +
+                                   listing("agents", agent_names_));
+          continue;
+        }
+        const auto a = static_cast<std::size_t>(it->second);
+        if (gateway_of[a] == static_cast<int>(g)) {
+          d_.error(entry.mark, "agent '" + entry.name + "' is listed twice in " + label);
+        } else if (gateway_of[a] >= 0) {
+          d_.error(entry.mark, "agent '" + entry.name + "' is on two actuator gateways, " +
+                                   gateway_label(static_cast<std::size_t>(gateway_of[a])) + " (" +
+                                   line_of(placed_at[a], entry.mark) + ") and " + label +
+                                   "; an agent's boards are driven by exactly one gateway");
+        } else {
+          gateway_of[a] = static_cast<int>(g);
+          placed_at[a] = entry.mark;
+        }
+      }
+    }
+    if (!p_.devices.gateways_given) {
+      return;  // one gateway per agent, named after it
+    }
+    std::vector<std::string_view> missing;
+    for (std::size_t a = 0; a < s_.agents.size(); ++a) {
+      if (gateway_of[a] < 0 && !duplicate_agent_[a]) {
+        missing.push_back(s_.agents[a].name);
+      }
+    }
+    if (!missing.empty()) {
+      d_.error(
+          p_.devices.gateways,
+          "devices.actuator_gateways: " + std::string(missing.size() == 1 ? "agent " : "agents ") +
+              join(missing) + (missing.size() == 1 ? " is" : " are") +
+              " on no actuator gateway; when actuator_gateways is given, every agent must "
+              "be listed in exactly one (omit it for one gateway per agent)");
+    }
+  }
+
+  // "actuator gateway 'gw-a'", or by position when its name is unusable.
+  std::string gateway_label(std::size_t g) const {
+    return p_.devices.actuator_gateways[g].name_ok
+               ? "actuator gateway '" + s_.devices.actuator_gateways[g].name + "'"
+               : "actuator gateway #" + std::to_string(g + 1);
   }
 
   const std::string& agent_name(int i) const { return s_.agents[static_cast<std::size_t>(i)].name; }

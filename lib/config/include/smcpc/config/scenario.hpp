@@ -109,10 +109,10 @@ struct BodyOverride {
 
 struct Agent {
   std::string name;
-  double mass = 0.0;       ///< [kg], > 0 (the controller's model, and the plant's unless overridden)
-  double inertia = 0.0;    ///< [kg m^2], > 0
-  BodyOverride plant;      ///< agents[*].plant: the true body on the table
-  int sensor_delay = 0;    ///< s_i [steps]
+  double mass = 0.0;     ///< [kg], > 0 (the controller's model, and the plant's unless overridden)
+  double inertia = 0.0;  ///< [kg m^2], > 0
+  BodyOverride plant;    ///< agents[*].plant: the true body on the table
+  int sensor_delay = 0;  ///< s_i [steps]
   int actuator_delay = 0;  ///< a_i [steps]
   Pose initial;
   control::AgentReference reference;
@@ -123,10 +123,12 @@ struct Agent {
 
 /// One valve of an ABS (plant.thrusters replaces the paper's layout).
 struct ThrusterConfig {
-  std::array<double, 2> position{0.0, 0.0};   ///< body frame [m]
-  std::array<double, 2> direction{1.0, 0.0};  ///< unit vector, body frame, force on the body
-  double force = 0.25;                        ///< [N] when open, > 0
-  double min_pulse = 0.005;                   ///< [s], >= 0, shortest opening
+  std::array<double, 2> position{0.0, 0.0};  ///< body frame [m]
+  /// Unit vector, body frame, force on the body: the file's may be off by
+  /// 1e-6 in length and is stored normalised.
+  std::array<double, 2> direction{1.0, 0.0};
+  double force = 0.25;       ///< [N] when open, > 0
+  double min_pulse = 0.005;  ///< [s], >= 0, shortest opening
   SourceMark mark;
 };
 
@@ -136,15 +138,15 @@ struct DisturbanceConfig {
   double constant_torque = 0.0;                    ///< [N m]
   double random_force = 0.0;  ///< std dev [N] of an inertial force held over each period (dust)
   double thrust_error = 0.0;  ///< std dev of each valve's relative thrust error, drawn once
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;     ///< any non-negative integer up to 2^64 - 1
 };
 
 /// The motion-capture model: what the relay sends to the sensor gateway.
 struct ViconConfig {
-  double rate = 100.0;          ///< capture rate [Hz], > 0
-  Vec3 noise{0.0, 0.0, 0.0};    ///< std dev [m, m, rad], >= 0
-  double dropout = 0.0;         ///< probability of an occluded frame, in [0, 1)
-  std::uint64_t seed = 2;
+  double rate = 100.0;        ///< capture rate [Hz], > 0
+  Vec3 noise{0.0, 0.0, 0.0};  ///< std dev [m, m, rad], >= 0
+  double dropout = 0.0;       ///< probability of an occluded frame, in [0, 1)
+  std::uint64_t seed = 2;     ///< any non-negative integer up to 2^64 - 1
 };
 
 enum class PlantModel {
@@ -154,8 +156,11 @@ enum class PlantModel {
 
 struct PlantConfig {
   PlantModel model = PlantModel::discrete;
-  int substeps = 10;                      ///< RK4 sub-steps per period, >= 10
-  std::vector<ThrusterConfig> thrusters;  ///< empty: the paper's six-valve layout
+  int substeps = 10;  ///< RK4 sub-steps per period, >= 10
+  /// Empty: the paper's six-valve layout; else at least 4. Whether they
+  /// positively span the wrench space is not checked here (lib/config does
+  /// not depend on lib/devices): call devices::validate_layout.
+  std::vector<ThrusterConfig> thrusters;
   DisturbanceConfig disturbance;
   ViconConfig vicon;
 };
@@ -180,7 +185,8 @@ struct DevicesConfig {
   int fail_safe_steps = 3;
   /// Lockstep only: resend an unacknowledged frame after this long [s].
   double resend_timeout = 0.02;
-  /// Empty: one gateway per agent, named after it.
+  /// Empty: one gateway per agent, named after it. Given: every agent on
+  /// exactly one, names unique (validated).
   std::vector<ActuatorGatewayConfig> actuator_gateways;
 };
 

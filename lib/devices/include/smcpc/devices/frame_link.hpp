@@ -1,0 +1,102 @@
+#pragma once
+// One end of a device link: a UDP socket, the receiver filter in front of
+// it (frame_receiver.hpp) and the resend bookkeeping behind it
+// (reliable_sender.hpp). What each device process owns per socket:
+//
+//   actuator gateway  sends valve frames to the plant, takes acks
+//   plant             takes valve frames (acks them), sends pose frames, takes acks
+//   sensor gateway    takes pose frames (acks them)
+//
+// pump() is the only receiving call: it waits a bounded time for the first
+// datagram, drains what is queued, passes every new valve or pose frame to
+// the handler and, when reliable, acknowledges it (and a duplicate again)
+// to the address it came from, settles acks, then hands out the resends
+// that are due. Nothing it receives is trusted before FrameReceiver has
+// checked it; everything dropped is counted there.
+//
+// Acks are filtered by sequence per agent like any frame, so one link takes
+// acks from a single peer (each device link above has one). Single-threaded.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "smcpc/devices/frame_receiver.hpp"
+#include "smcpc/devices/frames.hpp"
+#include "smcpc/devices/reliable_sender.hpp"
+#include "smcpc/devices/udp_socket.hpp"
+
+namespace smcpc::devices {
+
+struct FrameLinkOptions {
+  std::string name = "devices.link";  ///< spdlog logger name, e.g. "plant.link"
+  std::vector<std::uint16_t> agents;  ///< agents served; frames about others are dropped
+  /// Valve and/or pose: the frames handed to the handler. May be empty (a
+  /// link that only sends); acks are always taken.
+  std::vector<FrameType> takes;
+  bool reliable = true;  ///< lockstep: ack, keep and resend; realtime: fire and forget
+  std::chrono::nanoseconds resend_timeout = std::chrono::milliseconds(20);  ///< > 0
+  int max_resends = 10;                                                     ///< >= 0
+  std::size_t max_batch = 1024;  ///< datagrams drained per pump() at most, > 0
+};
+
+/// Called for every new valve or pose frame, with the sender's address.
+using FrameHandler = std::function<void(const Frame& frame, const Ipv4Endpoint& from)>;
+
+class FrameLink {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// Throws std::invalid_argument if agents is empty, a taken type is an
+  /// ack or not a FrameType, max_batch is 0, or a ReliableSender option is
+  /// out of range.
+  FrameLink(UdpSocket socket, FrameLinkOptions options, FrameHandler on_frame);
+  FrameLink(const FrameLink&) = delete;
+  FrameLink& operator=(const FrameLink&) = delete;
+
+  /// Numbers, encodes and transmits a new frame (kept for resending when
+  /// reliable). False if the socket refused it (counted there; a reliable
+  /// link retries at the next timeout).
+  bool send(ValveFrame frame, const Ipv4Endpoint& to);
+  bool send(PoseFrame frame, const Ipv4Endpoint& to);
+
+  /// See the file comment. Returns the number of datagrams received.
+  std::size_t pump(std::chrono::nanoseconds wait);
+
+  /// Frames sent and not yet acked.
+  std::size_t outstanding() const noexcept { return sender_.outstanding(); }
+
+  /// Test hook, a lossy network: called with every datagram about to leave
+  /// (new frames, resends and acks); returning true drops it unsent.
+  void set_loss(std::function<bool(std::span<const std::uint8_t>)> loss) {
+    loss_ = std::move(loss);
+  }
+  std::uint64_t injected_losses() const noexcept { return injected_losses_; }
+  std::uint64_t acks_sent() const noexcept { return acks_sent_; }
+
+  const Ipv4Endpoint& local_endpoint() const noexcept { return socket_.local_endpoint(); }
+  const UdpSocket& socket() const noexcept { return socket_; }
+  const FrameReceiver& receiver() const noexcept { return receiver_; }
+  FrameReceiver& receiver() noexcept { return receiver_; }
+  const ReliableSender& sender() const noexcept { return sender_; }
+
+ private:
+  bool transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to);
+  void acknowledge(const Frame& frame, const Ipv4Endpoint& to);
+
+  FrameLinkOptions options_;
+  UdpSocket socket_;
+  FrameReceiver receiver_;
+  ReliableSender sender_;
+  FrameHandler on_frame_;
+  std::function<bool(std::span<const std::uint8_t>)> loss_;
+  // The ack counter per served agent (parallel to options_.agents).
+  std::vector<std::uint32_t> ack_sequences_;
+  std::uint64_t injected_losses_ = 0;
+  std::uint64_t acks_sent_ = 0;
+};
+
+}  // namespace smcpc::devices

@@ -1,0 +1,109 @@
+#include "smcpc/devices/frame_link.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <utility>
+
+namespace smcpc::devices {
+namespace {
+
+std::vector<FrameType> receiver_types(const FrameLinkOptions& o) {
+  std::vector<FrameType> types;
+  for (FrameType t : o.takes) {
+    if (t != FrameType::valve && t != FrameType::pose) {
+      throw std::invalid_argument("FrameLink '" + o.name + "': takes frame type " +
+                                  std::to_string(static_cast<unsigned>(t)) +
+                                  "; only 1 (valve) and 2 (pose) can be taken (acks always are)");
+    }
+    types.push_back(t);
+  }
+  types.push_back(FrameType::ack);
+  return types;
+}
+
+ReliableSenderOptions sender_options(const FrameLinkOptions& o) {
+  return {o.name, o.reliable, o.resend_timeout, o.max_resends};
+}
+
+}  // namespace
+
+FrameLink::FrameLink(UdpSocket socket, FrameLinkOptions options, FrameHandler on_frame)
+    : options_(std::move(options)),
+      socket_(std::move(socket)),
+      receiver_(options_.name, options_.agents, receiver_types(options_)),
+      sender_(sender_options(options_)),
+      on_frame_(std::move(on_frame)),
+      ack_sequences_(options_.agents.size(), 0) {
+  if (options_.max_batch == 0) {
+    throw std::invalid_argument("FrameLink '" + options_.name + "': max_batch must be > 0");
+  }
+  if (!on_frame_) on_frame_ = [](const Frame&, const Ipv4Endpoint&) {};
+}
+
+bool FrameLink::transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to) {
+  if (loss_ && loss_(bytes)) {
+    ++injected_losses_;
+    return true;  // gone on the "wire", as far as the sender can tell
+  }
+  return socket_.send_to(to, bytes);
+}
+
+bool FrameLink::send(ValveFrame frame, const Ipv4Endpoint& to) {
+  return transmit(sender_.prepare(frame, to, Clock::now()), to);
+}
+
+bool FrameLink::send(PoseFrame frame, const Ipv4Endpoint& to) {
+  return transmit(sender_.prepare(frame, to, Clock::now()), to);
+}
+
+void FrameLink::acknowledge(const Frame& frame, const Ipv4Endpoint& to) {
+  const std::uint16_t agent = frame_header(frame).agent;
+  const auto it = std::find(options_.agents.begin(), options_.agents.end(), agent);
+  if (it == options_.agents.end()) return;  // the receiver filter already dropped it
+  std::uint32_t& sequence = ack_sequences_[static_cast<std::size_t>(it - options_.agents.begin())];
+  AckFrame ack = std::holds_alternative<ValveFrame>(frame)
+                     ? make_ack(std::get<ValveFrame>(frame), sequence)
+                     : make_ack(std::get<PoseFrame>(frame), sequence);
+  ++sequence;
+  const auto bytes = encode(ack);
+  if (transmit(bytes, to)) ++acks_sent_;
+}
+
+std::size_t FrameLink::pump(std::chrono::nanoseconds wait) {
+  using std::chrono::nanoseconds;
+  // Room for more than the largest frame, so an oversized datagram is
+  // counted as bad_length rather than cut to a plausible size.
+  std::array<std::uint8_t, 2048> buffer;
+  std::size_t received = 0;
+  while (received < options_.max_batch) {
+    nanoseconds w = nanoseconds::zero();
+    if (received == 0) {
+      w = std::max(wait, nanoseconds::zero());
+      // Wake up in time for the next resend.
+      const auto due = sender_.next_due();
+      if (due != Clock::time_point::max()) {
+        w = std::min(w, std::max(nanoseconds::zero(),
+                                 std::chrono::duration_cast<nanoseconds>(due - Clock::now())));
+      }
+    }
+    const auto d = socket_.receive(buffer, w);
+    if (!d) break;
+    ++received;
+    const Reception r = receiver_.accept(std::span<const std::uint8_t>(buffer.data(), d->size));
+    if (!r.frame) continue;  // dropped and counted by the receiver
+    if (const auto* ack = std::get_if<AckFrame>(&*r.frame)) {
+      if (r.apply()) sender_.on_ack(*ack);
+      continue;
+    }
+    // Apply before acknowledging: an ack promises the frame took effect.
+    if (r.apply()) on_frame_(*r.frame, d->from);
+    if (options_.reliable && r.ack()) acknowledge(*r.frame, d->from);
+  }
+  sender_.poll(Clock::now(), [this](std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to) {
+    transmit(bytes, to);
+  });
+  return received;
+}
+
+}  // namespace smcpc::devices

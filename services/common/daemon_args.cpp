@@ -1,0 +1,96 @@
+#include "daemon_args.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+namespace smcpc::service {
+
+namespace {
+
+struct UsageError {
+  std::string message;
+};
+
+double positive_seconds(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v) || v <= 0.0)
+    throw UsageError{flag + " needs a positive number of seconds, not '" + text + "'"};
+  return v;
+}
+
+DaemonArgs parse(int argc, char** argv, const std::vector<std::string>& allowed) {
+  DaemonArgs a;
+  const auto takes = [&](const std::string& flag) {
+    return flag == "--config" || std::find(allowed.begin(), allowed.end(), flag) != allowed.end();
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    const auto eq = arg.find('=');
+    const bool inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (inline_value) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    const auto next_value = [&]() -> std::string {
+      if (inline_value) return value;
+      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      a.help = true;
+    } else if (arg.rfind("-", 0) != 0) {
+      throw UsageError{"unexpected argument '" + arg +
+                       "' (the scenario is given as --config FILE)"};
+    } else if (!takes(arg)) {
+      throw UsageError{"unknown option '" + arg + "'"};
+    } else if (arg == "--config") {
+      if (!a.config.empty()) throw UsageError{"--config given twice"};
+      a.config = next_value();
+    } else if (arg == "--set") {
+      a.overrides.push_back(next_value());
+    } else if (arg == "--agent") {
+      const std::string name = next_value();
+      if (std::find(a.agents.begin(), a.agents.end(), name) != a.agents.end())
+        throw UsageError{"--agent " + name + " given twice"};
+      a.agents.push_back(name);
+    } else if (arg == "--stats") {
+      a.stats = next_value();
+    } else if (arg == "--seconds") {
+      a.seconds = positive_seconds(arg, next_value());
+    } else if (arg == "--epoch") {
+      a.epoch = positive_seconds(arg, next_value());
+    }
+  }
+  if (!a.help && a.config.empty()) throw UsageError{"missing --config FILE"};
+  return a;
+}
+
+}  // namespace
+
+ParsedDaemonArgs parse_daemon_args(int argc, char** argv, const char* program, const char* usage,
+                                   const std::vector<std::string>& allowed) {
+  ParsedDaemonArgs p;
+  try {
+    p.args = parse(argc, argv, allowed);
+  } catch (const UsageError& e) {
+    std::cerr << program << ": " << e.message << "\n" << usage;
+    p.exit_code = 2;
+    return p;
+  }
+  if (p.args.help) {
+    std::cout << usage;
+    p.exit_code = 0;
+  }
+  return p;
+}
+
+}  // namespace smcpc::service

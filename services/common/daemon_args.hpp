@@ -1,0 +1,33 @@
+#pragma once
+// Command-line arguments of the long-running executables (plant, gateways,
+// and later the cloud-node daemon): `--config FILE` plus what each takes.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace smcpc::service {
+
+struct DaemonArgs {
+  std::string config;                  ///< --config FILE (required)
+  std::vector<std::string> overrides;  ///< --set key=value, in order
+  std::vector<std::string> agents;     ///< --agent NAME, repeatable
+  std::optional<std::string> stats;    ///< --stats FILE: counters as JSON at exit
+  std::optional<double> seconds;       ///< --seconds S: stop after S wall seconds
+  /// --epoch E: step 0 starts at E [s since 1970, UTC, CLOCK_REALTIME], shared
+  /// by every process of a run (the launcher sets it); default: at start.
+  std::optional<double> epoch;
+  bool help = false;
+};
+
+/// The arguments, or the exit code to return now: 0 after printing `usage`
+/// for --help, 2 after a usage error (printed with the usage to stderr).
+/// `allowed` lists the flags this program takes besides --config and --help.
+struct ParsedDaemonArgs {
+  DaemonArgs args;
+  int exit_code = -1;  ///< >= 0: return it
+};
+ParsedDaemonArgs parse_daemon_args(int argc, char** argv, const char* program, const char* usage,
+                                   const std::vector<std::string>& allowed);
+
+}  // namespace smcpc::service

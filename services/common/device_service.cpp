@@ -1,0 +1,113 @@
+#include "device_service.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "smcpc/devices/frame_receiver.hpp"
+#include "smcpc/transport/factory.hpp"
+#include "stop_signal.hpp"
+
+namespace smcpc::service {
+
+std::unique_ptr<runtime::Bus> device_bus(const config::Scenario& scenario, const char* program) {
+  const std::string vendor = transport::resolve_vendor(scenario.transport.vendor);
+  if (vendor == "inprocess") {
+    throw std::invalid_argument(
+        std::string(program) + " talks to the other processes over DDS: " +
+        "set transport.vendor to fastdds or cyclonedds (or SMCPC_DDS_VENDOR)");
+  }
+  return transport::make_bus(vendor, transport::dds_options(scenario));
+}
+
+namespace {
+
+// The steady-clock instant of a wall-clock time (steady: immune to clock
+// steps during the run; the wall clock only places the shared epoch).
+StepClock::Clock::time_point steady_epoch(std::optional<double> epoch_s) {
+  const auto now = StepClock::Clock::now();
+  if (!epoch_s) return now;
+  const double wall_now =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return now + std::chrono::duration_cast<StepClock::Clock::duration>(
+                   std::chrono::duration<double>(*epoch_s - wall_now));
+}
+
+}  // namespace
+
+StepClock::StepClock(double period_s, double offset_fraction, std::optional<double> epoch_s,
+                     std::optional<double> run_for_s)
+    : period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s))),
+      epoch_(steady_epoch(epoch_s) +
+             std::chrono::duration_cast<Clock::duration>(
+                 std::chrono::duration<double>(period_s * offset_fraction))) {
+  if (run_for_s) {
+    end_ = Clock::now() +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*run_for_s));
+  }
+}
+
+bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {
+  const auto due = epoch_ + period_ * k;
+  for (;;) {
+    if (stop_requested()) {
+      reason_ = "signal " + std::to_string(stop_signal());
+      return false;
+    }
+    const auto now = Clock::now();
+    if (end_ && now >= *end_) {
+      reason_ = "--seconds";
+      return false;
+    }
+    if (now >= due) return true;
+    // Bounded slices, so a signal or the end is noticed within 50 ms.
+    auto wait = std::min<Clock::duration>(due - now, std::chrono::milliseconds(50));
+    if (end_) wait = std::min<Clock::duration>(wait, *end_ - now);
+    link.pump(wait);
+  }
+}
+
+void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link) {
+  const auto& s = link.socket();
+  json.key("udp").begin_object();
+  json.field("local", devices::to_string(link.local_endpoint()));
+  json.field("received", static_cast<long long>(s.received()));
+  json.field("truncated", static_cast<long long>(s.truncated()));
+  json.field("receive_errors", static_cast<long long>(s.receive_errors()));
+  json.field("sent", static_cast<long long>(s.sent()));
+  json.field("send_errors", static_cast<long long>(s.send_errors()));
+  json.field("acks_sent", static_cast<long long>(link.acks_sent()));
+  const auto& c = link.sender().counters();
+  json.field("resent", static_cast<long long>(c.resent));
+  json.field("lost", static_cast<long long>(c.lost));
+  json.field("unmatched_acks", static_cast<long long>(c.unmatched_acks));
+  json.end_object();
+  const auto& r = link.receiver();
+  json.key("drops").begin_object();
+  for (std::size_t i = 0; i < devices::kRejectReasons; ++i) {
+    const auto reason = static_cast<devices::RejectReason>(i);
+    json.field(devices::reject_reason_name(reason), static_cast<long long>(r.count(reason)));
+  }
+  json.end_object();
+  json.field("drops_total", static_cast<long long>(r.total()));
+  json.field("accepted", static_cast<long long>(r.accepted()));
+}
+
+void write_stats_file(const std::string& path, const std::string& body) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write the stats file " + tmp);
+    out << body;
+    if (!out.flush()) throw std::runtime_error("cannot write the stats file " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+devices::Ipv4Endpoint endpoint(const config::UdpEndpoint& e) {
+  return devices::parse_ipv4(e.host, e.port);
+}
+
+}  // namespace smcpc::service

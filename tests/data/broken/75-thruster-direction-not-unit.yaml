@@ -1,0 +1,29 @@
+# expect: 27:40: plant.thrusters[3].direction: must be a unit vector, its length is 1.414213562
+name: broken
+timing: {sample_time: 0.2, duration: 10}
+clouds:
+  - {name: cloud-a, intra_delay: 1, agents: [abs1]}
+  - {name: cloud-b, intra_delay: 1, agents: [abs2]}
+links:
+  - {clouds: [cloud-a, cloud-b], delay: 2}
+agents:
+  - name: abs1
+    mass: 19.5
+    inertia: 0.198
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs2]
+  - name: abs2
+    mass: 19.4
+    inertia: 0.195
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs1]
+plant:
+  thrusters:
+    - {position: [0, -0.15], direction: [0, 1], force: 0.25, min_pulse: 0.005}
+    - {position: [0, -0.15], direction: [1, 0]}
+    - {position: [0, -0.15], direction: [-1, 0]}
+    - {position: [0, 0.15], direction: [1, 1]}
+    - {position: [0, 0.15], direction: [-1, 0]}
+    - {position: [0, 0.15], direction: [1, 0]}

@@ -1,0 +1,24 @@
+# expect: 24:43: devices.sensor_gateway.port: expected an integer in 1..65535, got '65536'
+name: broken
+timing: {sample_time: 0.2, duration: 10}
+clouds:
+  - {name: cloud-a, intra_delay: 1, agents: [abs1]}
+  - {name: cloud-b, intra_delay: 1, agents: [abs2]}
+links:
+  - {clouds: [cloud-a, cloud-b], delay: 2}
+agents:
+  - name: abs1
+    mass: 19.5
+    inertia: 0.198
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs2]
+  - name: abs2
+    mass: 19.4
+    inertia: 0.195
+    sensor_delay: 1
+    actuator_delay: 1
+    neighbors: [abs1]
+devices:
+  plant: {host: 127.0.0.1, port: 47100}
+  sensor_gateway: {host: 127.0.0.1, port: 65536}

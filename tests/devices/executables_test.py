@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""The device executables' command lines: --help, usage errors, configuration
+errors with file:line:column, and the checks made before any socket opens.
+
+    executables_test.py BIN_DIR
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+
+PROGRAMS = ["smcpc-plant", "smcpc-sensor-gateway", "smcpc-actuator-gateway"]
+failures = []
+
+
+def run(args, timeout=60):
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
+    return p.returncode, p.stdout.decode(), p.stderr.decode()
+
+
+def expect(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def main():
+    bin_dir = sys.argv[1]
+    tmp = tempfile.mkdtemp(prefix="smcpc-exe-")
+    broken = os.path.join(tmp, "broken.yaml")
+    with open(broken, "w") as f:
+        f.write("name: broken\ntiming: {sample_time: 0.2, duration: 10}\n"
+                "plant:\n  model: tabel\n")
+    inprocess = os.path.join(tmp, "inprocess.yaml")
+    here = os.path.dirname(os.path.abspath(__file__))
+    with open(os.path.join(here, "..", "..", "config", "paper-experiment.yaml")) as f:
+        paper = f.read()
+    with open(inprocess, "w") as f:
+        f.write(paper)
+
+    for prog in PROGRAMS:
+        exe = os.path.join(bin_dir, prog)
+        rc, out, err = run([exe, "--help"])
+        expect(rc == 0 and out.startswith("usage: " + prog), prog + " --help: exit 0 and usage")
+        expect("--config FILE" in out, prog + " --help mentions --config FILE")
+        rc, out, err = run([exe])
+        expect(rc == 2 and "missing --config FILE" in err, prog + " without --config: exit 2")
+        rc, out, err = run([exe, "--config", broken, "--bogus"])
+        expect(rc == 2 and "unknown option '--bogus'" in err, prog + " --bogus: exit 2")
+        args = [exe, "--config", broken] + (["--agent", "abs1"] if "actuator" in prog else [])
+        rc, out, err = run(args)
+        expect(rc == 2 and broken + ": line 4, column 10" in err and "tabel" in err,
+               prog + ": configuration error with file:line:column (got %r)" % err[-300:])
+        args = [exe, "--config", inprocess] + (["--agent", "abs1"] if "actuator" in prog else [])
+        rc, out, err = run(args)
+        expect(rc == 1 and "set transport.vendor to fastdds or cyclonedds" in err,
+               prog + ": refuses the in-process vendor (got %r)" % err[-300:])
+
+    exe = os.path.join(bin_dir, "smcpc-actuator-gateway")
+    rc, out, err = run([exe, "--config", inprocess, "--set", "transport.vendor=cyclonedds",
+                        "--agent", "abs9"])
+    expect(rc == 1 and "--agent abs9: no such agent" in err and "abs1, abs2, abs3" in err,
+           "unknown --agent names the known agents (got %r)" % err[-300:])
+    rc, out, err = run([exe, "--config", inprocess, "--agent", "abs1", "--agent", "abs1"])
+    expect(rc == 2 and "--agent abs1 given twice" in err, "--agent twice: exit 2")
+    rc, out, err = run([exe, "--config", inprocess, "--set", "transport.vendor=cyclonedds"])
+    expect(rc == 1 and "--agent NAME" in err, "no --agent: says which flag is missing")
+
+    if failures:
+        print("%d check(s) failed" % len(failures))
+        sys.exit(1)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
