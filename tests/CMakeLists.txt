@@ -1,5 +1,7 @@
 include(GoogleTest)
 
+add_subdirectory(support)
+
 # Unit tests (label `unit`), next to each library's subject.
 add_subdirectory(unit/control)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/config/CMakeLists.txt)

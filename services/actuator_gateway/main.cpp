@@ -8,10 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include <exception>
-#include <iostream>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
 #include "daemon_args.hpp"
@@ -20,7 +17,6 @@
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/actuator_gateway_core.hpp"
 #include "smcpc/runtime/device_config.hpp"
-#include "stop_signal.hpp"
 
 namespace {
 
@@ -104,14 +100,7 @@ int run(const service::DaemonArgs& args) {
   }
   spdlog::info("actuator_gateway: stopped after {} steps ({}), {} datagrams dropped", ran, reason,
                link.receiver().total());
-  if (args.stats) {
-    std::ostringstream out;
-    runtime::JsonWriter json(out);
-    json.begin_object();
-    json.field("program", kProgram);
-    json.field("steps", ran);
-    json.field("stopped_by", reason);
-    service::write_link_stats(json, link);
+  service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
     json.key("agents").begin_object();
     const std::lock_guard<std::mutex> lock(core);
     for (const auto& a : agents) {
@@ -127,24 +116,13 @@ int run(const service::DaemonArgs& args) {
       json.end_object();
     }
     json.end_object();
-    json.end_object();
-    out << '\n';
-    service::write_stats_file(*args.stats, out.str());
-  }
+  });
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto parsed = service::parse_daemon_args(
-      argc, argv, kProgram, kUsage, {"--set", "--agent", "--stats", "--seconds", "--epoch"});
-  if (parsed.exit_code >= 0) return parsed.exit_code;
-  service::install_stop_handlers();
-  try {
-    return run(parsed.args);
-  } catch (const std::exception& e) {
-    std::cerr << kProgram << ": error: " << e.what() << '\n';
-    return 1;
-  }
+  return service::daemon_main(argc, argv, kProgram, kUsage,
+                              {"--set", "--agent", "--stats", "--seconds", "--epoch"}, run);
 }

@@ -1,5 +1,7 @@
 #include "daemon_args.hpp"
 
+#include "stop_signal.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -91,6 +93,20 @@ ParsedDaemonArgs parse_daemon_args(int argc, char** argv, const char* program, c
     p.exit_code = 0;
   }
   return p;
+}
+
+int daemon_main(int argc, char** argv, const char* program, const char* usage,
+                const std::vector<std::string>& allowed,
+                const std::function<int(const DaemonArgs&)>& run) {
+  const auto parsed = parse_daemon_args(argc, argv, program, usage, allowed);
+  if (parsed.exit_code >= 0) return parsed.exit_code;
+  install_stop_handlers();
+  try {
+    return run(parsed.args);
+  } catch (const std::exception& e) {
+    std::cerr << program << ": error: " << e.what() << '\n';
+    return 1;
+  }
 }
 
 }  // namespace smcpc::service

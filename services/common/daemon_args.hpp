@@ -2,6 +2,7 @@
 // Command-line arguments of the long-running executables (plant, gateways,
 // and later the cloud-node daemon): `--config FILE` plus what each takes.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,5 +30,12 @@ struct ParsedDaemonArgs {
 };
 ParsedDaemonArgs parse_daemon_args(int argc, char** argv, const char* program, const char* usage,
                                    const std::vector<std::string>& allowed);
+
+/// The whole main() of a daemon: parses the arguments (--help, usage
+/// errors), installs the stop handlers, calls `run`, and turns an exception
+/// into "PROGRAM: error: ..." and exit code 1.
+int daemon_main(int argc, char** argv, const char* program, const char* usage,
+                const std::vector<std::string>& allowed,
+                const std::function<int(const DaemonArgs&)>& run);
 
 }  // namespace smcpc::service

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -94,16 +95,29 @@ void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link)
   json.field("accepted", static_cast<long long>(r.accepted()));
 }
 
-void write_stats_file(const std::string& path, const std::string& body) {
-  const std::string tmp = path + ".tmp";
+void write_stats(const std::optional<std::string>& path, const char* program, long steps,
+                 const std::string& stopped_by, const devices::FrameLink& link,
+                 const std::function<void(runtime::JsonWriter&)>& extra) {
+  if (!path) return;
+  std::ostringstream body;
+  runtime::JsonWriter json(body);
+  json.begin_object();
+  json.field("program", program);
+  json.field("steps", steps);
+  json.field("stopped_by", stopped_by);
+  write_link_stats(json, link);
+  extra(json);
+  json.end_object();
+  body << '\n';
+  const std::string tmp = *path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error("cannot write the stats file " + tmp);
-    out << body;
+    out << body.str();
     if (!out.flush()) throw std::runtime_error("cannot write the stats file " + tmp);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  if (std::rename(tmp.c_str(), path->c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + *path);
 }
 
 devices::Ipv4Endpoint endpoint(const config::UdpEndpoint& e) {

@@ -16,6 +16,7 @@
 // that arrived meanwhile.
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -58,9 +59,13 @@ class StepClock {
 /// "accepted" fields of the --stats object being written.
 void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link);
 
-/// Writes `body` (a complete JSON document) to `path` through a temporary
-/// file and a rename, so a reader never sees half of it.
-void write_stats_file(const std::string& path, const std::string& body);
+/// The --stats report, when asked for: one JSON object with "program",
+/// "steps", "stopped_by", the link's counters (write_link_stats) and what
+/// `extra` adds, written to `path` through a temporary file and a rename so
+/// a reader never sees half of it.
+void write_stats(const std::optional<std::string>& path, const char* program, long steps,
+                 const std::string& stopped_by, const devices::FrameLink& link,
+                 const std::function<void(runtime::JsonWriter&)>& extra);
 
 /// The UDP endpoint of a configured address (throws std::invalid_argument).
 devices::Ipv4Endpoint endpoint(const config::UdpEndpoint& e);

@@ -7,16 +7,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <exception>
-#include <iostream>
-#include <sstream>
-
 #include "daemon_args.hpp"
 #include "device_service.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/table_plant_core.hpp"
-#include "stop_signal.hpp"
 
 namespace {
 
@@ -83,39 +78,22 @@ int run(const service::DaemonArgs& args) {
                advanced, reason, verdicts[0],
                verdicts[static_cast<int>(runtime::ValveFrameVerdict::late)],
                link.receiver().total());
-  if (args.stats) {
-    std::ostringstream out;
-    runtime::JsonWriter json(out);
-    json.begin_object();
-    json.field("program", kProgram);
-    json.field("steps", advanced);
-    json.field("stopped_by", reason);
-    service::write_link_stats(json, link);
-    json.key("valve_frames").begin_object();
-    json.field("applied", verdicts[0]);
-    json.field("unknown_agent", verdicts[1]);
-    json.field("wrong_valve_count", verdicts[2]);
-    json.field("period_mismatch", verdicts[3]);
-    json.field("late", verdicts[4]);
-    json.end_object();
-    json.end_object();
-    out << '\n';
-    service::write_stats_file(*args.stats, out.str());
-  }
+  service::write_stats(args.stats, kProgram, advanced, reason, link,
+                       [&](runtime::JsonWriter& json) {
+                         json.key("valve_frames").begin_object();
+                         json.field("applied", verdicts[0]);
+                         json.field("unknown_agent", verdicts[1]);
+                         json.field("wrong_valve_count", verdicts[2]);
+                         json.field("period_mismatch", verdicts[3]);
+                         json.field("late", verdicts[4]);
+                         json.end_object();
+                       });
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto parsed = service::parse_daemon_args(argc, argv, kProgram, kUsage,
-                                                 {"--set", "--stats", "--seconds", "--epoch"});
-  if (parsed.exit_code >= 0) return parsed.exit_code;
-  service::install_stop_handlers();
-  try {
-    return run(parsed.args);
-  } catch (const std::exception& e) {
-    std::cerr << kProgram << ": error: " << e.what() << '\n';
-    return 1;
-  }
+  return service::daemon_main(argc, argv, kProgram, kUsage,
+                              {"--set", "--stats", "--seconds", "--epoch"}, run);
 }

@@ -6,17 +6,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include <exception>
-#include <iostream>
-#include <sstream>
-
 #include "daemon_args.hpp"
 #include "device_service.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/device_config.hpp"
 #include "smcpc/runtime/sensor_gateway_core.hpp"
-#include "stop_signal.hpp"
 
 namespace {
 
@@ -73,16 +68,9 @@ int run(const service::DaemonArgs& args) {
       "sensor_gateway: stopped after {} steps ({}): {} poses published, {} missing, {} "
       "datagrams dropped",
       ran, reason, published, missing, link.receiver().total());
-  if (args.stats) {
-    std::ostringstream out;
-    runtime::JsonWriter json(out);
-    json.begin_object();
-    json.field("program", kProgram);
-    json.field("steps", ran);
-    json.field("stopped_by", reason);
+  service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
     json.field("published", published);
     json.field("missing", missing);
-    service::write_link_stats(json, link);
     json.key("pose_frames").begin_object();
     for (std::size_t f = 0; f < runtime::kPoseFrameFates; ++f) {
       long n = 0;
@@ -90,24 +78,13 @@ int run(const service::DaemonArgs& args) {
       json.field(runtime::pose_frame_fate_name(static_cast<runtime::PoseFrameFate>(f)), n);
     }
     json.end_object();
-    json.end_object();
-    out << '\n';
-    service::write_stats_file(*args.stats, out.str());
-  }
+  });
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto parsed = service::parse_daemon_args(argc, argv, kProgram, kUsage,
-                                                 {"--set", "--stats", "--seconds", "--epoch"});
-  if (parsed.exit_code >= 0) return parsed.exit_code;
-  service::install_stop_handlers();
-  try {
-    return run(parsed.args);
-  } catch (const std::exception& e) {
-    std::cerr << kProgram << ": error: " << e.what() << '\n';
-    return 1;
-  }
+  return service::daemon_main(argc, argv, kProgram, kUsage,
+                              {"--set", "--stats", "--seconds", "--epoch"}, run);
 }

@@ -3,40 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "counting_new.hpp"
+
 #include <vector>
 
 #include "smcpc/devices/allocation.hpp"
 #include "smcpc/devices/measurement.hpp"
 #include "smcpc/devices/pulses.hpp"
 #include "smcpc/devices/table.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace smcpc::devices {
 namespace {
@@ -52,7 +26,7 @@ TEST(Physics, PerStepCallsDoNotAllocate) {
   alloc.allocate({0.1, 0.05, 0.01}, 0.2, r);  // sizes the outputs
   modulate_pulses(r.valve_force, alloc.layout(), 0.2, p);
   BodyState s;
-  const long before = g_allocations.load();
+  const long before = smcpc::test::allocations();
   for (int k = 0; k < 100; ++k) {
     // In reach and out of reach (saturation path).
     const double scale = k % 2 == 0 ? 0.5 : 4.0;
@@ -61,7 +35,7 @@ TEST(Physics, PerStepCallsDoNotAllocate) {
     s = plant.advance(s, p);
     (void)vicon.measure(s);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(smcpc::test::allocations() - before, 0);
 }
 
 }  // namespace

@@ -8,8 +8,6 @@ gtest_discover_tests(control_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Its own binary: it replaces the global operator new to count allocations.
 add_executable(control_allocation_tests allocation_test.cpp)
-target_link_libraries(control_allocation_tests PRIVATE smcpc_control GTest::gtest_main smcpc_warnings)
-# The replacement operator new/delete pair is malloc/free underneath, which
-# GCC takes for a mismatch once it inlines them.
-target_compile_options(control_allocation_tests PRIVATE -Wno-mismatched-new-delete)
+target_link_libraries(control_allocation_tests PRIVATE smcpc_control smcpc_counting_new
+                                                       GTest::gtest_main smcpc_warnings)
 gtest_discover_tests(control_allocation_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

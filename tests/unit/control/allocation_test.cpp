@@ -3,37 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "counting_new.hpp"
 
 #include "smcpc/control/controller.hpp"
 #include "smcpc/control/observer_gain.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace smcpc::control {
 namespace {
@@ -56,11 +29,11 @@ TEST(Allocation, ControllerStepDoesNotAllocate) {
     std::vector<double> rows(3 * 64, 0.5);
     std::vector<NeighborPrediction> nbr(8, NeighborPrediction{true, 0, 64, rows.data()});
     ctrl.step(0, Vector3(0.1, 0.2, 0.3), nbr);  // warm up
-    const long before = g_allocations.load();
+    const long before = smcpc::test::allocations();
     for (long k = 1; k < 40; ++k) {
       ASSERT_EQ(ctrl.step(k, Vector3(0.1, 0.2, 0.3), nbr), StepStatus::ok);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << "Nu=" << sh.Nu << " Ny=" << sh.Ny;
+    EXPECT_EQ(smcpc::test::allocations() - before, 0) << "Nu=" << sh.Nu << " Ny=" << sh.Ny;
   }
 }
 
