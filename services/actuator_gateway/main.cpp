@@ -56,11 +56,12 @@ int run(const service::DaemonArgs& args) {
   const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
   if (!scenario) return 2;
   const auto agents = chosen_agents(*scenario, args.agents);
-  auto bus = service::device_bus(*scenario, kProgram);
   runtime::ActuatorGatewayCore gateway(agents, runtime::gateway_options(*scenario));
   // Commands and poses arrive on the bus's delivery thread; the core is
-  // single-threaded.
+  // single-threaded. Declared before the bus so that the bus, and with it
+  // every delivery thread, is gone before the core and its lock.
   std::mutex core;
+  auto bus = service::device_bus(*scenario, kProgram);
   bus->subscribe(runtime::Handler<runtime::CommandSample>([&](const runtime::CommandSample& c) {
     const std::lock_guard<std::mutex> lock(core);
     gateway.on_command(c);
@@ -74,9 +75,13 @@ int run(const service::DaemonArgs& args) {
   for (const auto& a : agents) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
   link_options.takes = {};  // it only sends; acks are taken (lockstep)
   link_options.reliable = false;
-  // An ephemeral port on the boards' side: the plant answers where a frame came from.
-  devices::FrameLink link(devices::UdpSocket::bind(scenario->devices.plant.host, 0), link_options,
-                          [](const devices::Frame&, const devices::Ipv4Endpoint&) {});
+  // An ephemeral port, where the boards answer (acks, lockstep): on loopback
+  // when the boards are on loopback, else on every interface, so that the
+  // boards' address may be another host's.
+  const bool local = scenario->devices.plant.host.rfind("127.", 0) == 0;
+  devices::FrameLink link(
+      devices::UdpSocket::bind(local ? scenario->devices.plant.host : "0.0.0.0", 0), link_options,
+      [](const devices::Frame&, const devices::Ipv4Endpoint&) {});
   const auto boards = service::endpoint(scenario->devices.plant);
   std::string names;
   for (const auto& a : agents) names += (names.empty() ? "" : ", ") + a.name;
@@ -98,6 +103,7 @@ int run(const service::DaemonArgs& args) {
     }
     ++ran;
   }
+  link.receiver().log_pending();
   spdlog::info("actuator_gateway: stopped after {} steps ({}), {} datagrams dropped", ran, reason,
                link.receiver().total());
   service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {

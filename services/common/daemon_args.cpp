@@ -15,7 +15,9 @@ struct UsageError {
   std::string message;
 };
 
-double positive_seconds(const std::string& flag, const std::string& text) {
+// Bounded so that every time derived from it fits the clocks' integer
+// nanoseconds (about 292 years).
+double positive_seconds(const std::string& flag, const std::string& text, double max) {
   std::size_t used = 0;
   double v = 0.0;
   try {
@@ -23,8 +25,9 @@ double positive_seconds(const std::string& flag, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !std::isfinite(v) || v <= 0.0)
-    throw UsageError{flag + " needs a positive number of seconds, not '" + text + "'"};
+  if (used != text.size() || !std::isfinite(v) || v <= 0.0 || v > max)
+    throw UsageError{flag + " needs a number of seconds in (0, " + std::to_string(max) +
+                     "], not '" + text + "'"};
   return v;
 }
 
@@ -67,9 +70,9 @@ DaemonArgs parse(int argc, char** argv, const std::vector<std::string>& allowed)
     } else if (arg == "--stats") {
       a.stats = next_value();
     } else if (arg == "--seconds") {
-      a.seconds = positive_seconds(arg, next_value());
+      a.seconds = positive_seconds(arg, next_value(), 1e7);
     } else if (arg == "--epoch") {
-      a.epoch = positive_seconds(arg, next_value());
+      a.epoch = positive_seconds(arg, next_value(), 4e9);  // before the year 2096
     }
   }
   if (!a.help && a.config.empty()) throw UsageError{"missing --config FILE"};

@@ -61,7 +61,10 @@ bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {
       reason_ = "--seconds";
       return false;
     }
-    if (now >= due) return true;
+    if (now >= due) {
+      link.pump(std::chrono::nanoseconds::zero());  // what is queued, even when behind
+      return true;
+    }
     // Bounded slices, so a signal or the end is noticed within 50 ms.
     auto wait = std::min<Clock::duration>(due - now, std::chrono::milliseconds(50));
     if (end_) wait = std::min<Clock::duration>(wait, *end_ - now);

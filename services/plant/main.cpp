@@ -7,6 +7,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <stdexcept>
+
 #include "daemon_args.hpp"
 #include "device_service.hpp"
 #include "scenario_loading.hpp"
@@ -32,11 +34,19 @@ constexpr const char* kUsage =
 int run(const service::DaemonArgs& args) {
   const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
   if (!scenario) return 2;
+  if (scenario->plant.model != config::PlantModel::table) {
+    throw std::invalid_argument(
+        "the table process simulates valves as pulses: set plant.model to table in " +
+        scenario->source + " (or --set plant.model=table); 'discrete' is the exact model that " +
+        "`smcpc simulate` runs in process");
+  }
   auto bus = service::device_bus(*scenario, kProgram);
   // In realtime every frame of the capture clock is sent, the in-between
   // ones too (the relay's 100 Hz feed); the sensor gateway picks the one at
   // each step boundary.
-  runtime::TablePlantCore plant(*scenario, *bus, runtime::TablePlantOptions{true});
+  runtime::TablePlantOptions plant_options;
+  plant_options.capture_between_steps = true;
+  runtime::TablePlantCore plant(*scenario, *bus, plant_options);
   std::vector<std::uint16_t> agents;
   for (std::size_t i = 0; i < scenario->agents.size(); ++i)
     agents.push_back(static_cast<std::uint16_t>(i));
@@ -74,6 +84,7 @@ int run(const service::DaemonArgs& args) {
     for (const auto& f : plant.capture(k)) link.send(f, sensor);
   }
   link.pump(std::chrono::milliseconds(0));
+  link.receiver().log_pending();
   spdlog::info("plant: stopped after {} steps ({}): {} valve frames applied, {} late, {} dropped",
                advanced, reason, verdicts[0],
                verdicts[static_cast<int>(runtime::ValveFrameVerdict::late)],
@@ -86,6 +97,7 @@ int run(const service::DaemonArgs& args) {
                          json.field("wrong_valve_count", verdicts[2]);
                          json.field("period_mismatch", verdicts[3]);
                          json.field("late", verdicts[4]);
+                         json.field("too_early", verdicts[5]);
                          json.end_object();
                        });
   return 0;

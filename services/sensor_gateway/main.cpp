@@ -62,6 +62,7 @@ int run(const service::DaemonArgs& args) {
     published += static_cast<long>(gateway.publish(k));
     ++ran;
   }
+  link.receiver().log_pending();
   long missing = 0;
   for (const auto& a : agents) missing += static_cast<long>(gateway.counters(a.agent).missing);
   spdlog::info(

@@ -68,6 +68,11 @@ def main():
         if s["drops_total"] != 0:
             rt.fail("%s dropped %d datagrams: %r" % (name, s["drops_total"], s["drops"]))
     applied = plant["valve_frames"]["applied"]
+    # Sent at kT + T/4, integrated at (k+1)T: a frame is late only when it took
+    # longer than 0.75 T (37.5 ms) on loopback; two are tolerated under load.
+    late = plant["valve_frames"]["late"] + plant["valve_frames"]["too_early"]
+    if late > 2:
+        rt.fail("the plant found %d valve frames late or early: %r" % (late, plant["valve_frames"]))
     if applied < 2 * (actuator["steps"] - 2):
         rt.fail("the plant applied %d valve frames; the gateway ran %d steps for 2 agents" %
                 (applied, actuator["steps"]))

@@ -52,10 +52,20 @@ def main():
         rc, out, err = run(args)
         expect(rc == 2 and broken + ": line 4, column 10" in err and "tabel" in err,
                prog + ": configuration error with file:line:column (got %r)" % err[-300:])
-        args = [exe, "--config", inprocess] + (["--agent", "abs1"] if "actuator" in prog else [])
+        args = [exe, "--config", inprocess, "--set", "plant.model=table"] + (
+            ["--agent", "abs1"] if "actuator" in prog else [])
         rc, out, err = run(args)
         expect(rc == 1 and "set transport.vendor to fastdds or cyclonedds" in err,
                prog + ": refuses the in-process vendor (got %r)" % err[-300:])
+
+    rc, out, err = run([os.path.join(bin_dir, "smcpc-plant"), "--config", inprocess,
+                        "--set", "transport.vendor=cyclonedds"])
+    expect(rc == 1 and "set plant.model to table" in err,
+           "the plant refuses plant.model: discrete (got %r)" % err[-300:])
+    rc, out, err = run([os.path.join(bin_dir, "smcpc-plant"), "--config", inprocess,
+                        "--seconds", "1e300"])
+    expect(rc == 2 and "--seconds needs a number of seconds in" in err,
+           "an absurd --seconds is a usage error (got %r)" % err[-300:])
 
     exe = os.path.join(bin_dir, "smcpc-actuator-gateway")
     rc, out, err = run([exe, "--config", inprocess, "--set", "transport.vendor=cyclonedds",

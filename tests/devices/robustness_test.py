@@ -273,6 +273,8 @@ def main():
     for reason, n in sorted(expected.items()):
         if drops.get(reason, 0) < n:
             fail("reason %s: %d sent, %d counted" % (reason, n, drops.get(reason, 0)))
+    if stats["steps"] < 20:
+        fail("the process ran only %d steps" % stats["steps"])
     if target == "sensor-gateway" and stats["published"] != 0:
         fail("the sensor gateway published %d poses from hostile frames" % stats["published"])
     if legit != 0:
@@ -280,8 +282,11 @@ def main():
 
     if target == "plant":
         poses = [f for f in peer_frames if len(f) == frames.SIZE[frames.POSE]]
-        if len(poses) < 10:
-            fail("only %d pose frames reached the sensor gateway's port" % len(poses))
+        # Five frames per step (100 Hz at T = 0.05 s) per agent: the flood
+        # must not have starved the step loop.
+        if len(poses) < 5 * AGENTS * (stats["steps"] - 3):
+            fail("only %d pose frames in %d steps reached the sensor gateway's port" %
+                 (len(poses), stats["steps"]))
         for f in poses:
             agent = struct.unpack_from("<H", f, 8)[0]
             x, y, phi = struct.unpack_from("<3d", f, 32)
@@ -291,8 +296,9 @@ def main():
         print("plant: %d pose frames, every body where it started" % len(poses))
     if target == "actuator-gateway":
         valves = [f for f in peer_frames if len(f) == frames.SIZE[frames.VALVE]]
-        if len(valves) < 10:
-            fail("only %d valve frames reached the plant's port" % len(valves))
+        if len(valves) < AGENTS * (stats["steps"] - 3):
+            fail("only %d valve frames in %d steps reached the plant's port: the flood starved "
+                 "the step loop" % (len(valves), stats["steps"]))
         for f in valves:
             on_times = struct.unpack_from("<8d", f, 40)
             if any(t != 0.0 for t in on_times):

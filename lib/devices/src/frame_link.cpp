@@ -1,5 +1,7 @@
 #include "smcpc/devices/frame_link.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <stdexcept>
@@ -34,11 +36,35 @@ FrameLink::FrameLink(UdpSocket socket, FrameLinkOptions options, FrameHandler on
       receiver_(options_.name, options_.agents, receiver_types(options_)),
       sender_(sender_options(options_)),
       on_frame_(std::move(on_frame)),
-      ack_sequences_(options_.agents.size(), 0) {
+      ack_sequences_(options_.agents.size(), 0),
+      senders_(options_.agents.size()) {
   if (options_.max_batch == 0) {
     throw std::invalid_argument("FrameLink '" + options_.name + "': max_batch must be > 0");
   }
   if (!on_frame_) on_frame_ = [](const Frame&, const Ipv4Endpoint&) {};
+}
+
+void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from) {
+  const ParseResult parsed = parse_frame(datagram);
+  if (!parsed.ok()) return;  // the receiver drops and counts it
+  const FrameHeader& h = frame_header(parsed.frame());
+  const FrameType type = frame_type(parsed.frame());
+  const auto it = std::find(options_.agents.begin(), options_.agents.end(), h.agent);
+  if (it == options_.agents.end()) return;
+  auto& sender = senders_[static_cast<std::size_t>(it - options_.agents.begin())]
+                         [static_cast<std::size_t>(type) - 1];
+  if (sender && *sender != from) {
+    receiver_.reset_sequences(h.agent, type);
+    auto log = spdlog::get(options_.name);
+    (log ? log : spdlog::default_logger())
+        ->info("{}: agent {} step {}: {} frames now come from {} (was {}): sequences restart",
+               options_.name, h.agent, h.step,
+               type == FrameType::valve  ? "valve"
+               : type == FrameType::pose ? "pose"
+                                         : "ack",
+               to_string(from), to_string(*sender));
+  }
+  sender = from;
 }
 
 bool FrameLink::transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to) {
@@ -90,7 +116,9 @@ std::size_t FrameLink::pump(std::chrono::nanoseconds wait) {
     const auto d = socket_.receive(buffer, w);
     if (!d) break;
     ++received;
-    const Reception r = receiver_.accept(std::span<const std::uint8_t>(buffer.data(), d->size));
+    const std::span<const std::uint8_t> datagram(buffer.data(), d->size);
+    follow_sender(datagram, d->from);
+    const Reception r = receiver_.accept(datagram);
     if (!r.frame) continue;  // dropped and counted by the receiver
     if (const auto* ack = std::get_if<AckFrame>(&*r.frame)) {
       if (r.apply()) sender_.on_ack(*ack);

@@ -109,6 +109,14 @@ void FrameReceiver::reset_sequences() noexcept {
   std::fill(sequences_.begin(), sequences_.end(), std::array<Sequence, 3>{});
 }
 
+void FrameReceiver::reset_sequences(std::uint16_t agent, FrameType type) noexcept {
+  const auto t = index(type);
+  if (t < 1 || t > 3) return;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    if (agents_[i] == agent) sequences_[i][t - 1] = Sequence{};
+  }
+}
+
 Reception FrameReceiver::drop(RejectReason reason, std::optional<FrameHeader> header,
                               Clock::time_point now) {
   Tally& t = tallies_[index(reason)];

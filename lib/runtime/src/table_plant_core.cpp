@@ -118,6 +118,8 @@ ValveFrameVerdict TablePlantCore::apply(const devices::ValveFrame& f) noexcept {
     return verdict(ValveFrameVerdict::period_mismatch);
   }
   if (f.header.step <= last_advanced_) return verdict(ValveFrameVerdict::late);
+  if (f.header.step > last_advanced_ + options_.max_steps_ahead)
+    return verdict(ValveFrameVerdict::too_early);
   // A board keeps the newest frame only, as a real one executes its latest.
   if (b.has_frame && f.header.step < b.frame.header.step) return verdict(ValveFrameVerdict::late);
   b.frame = f;

@@ -159,6 +159,35 @@ TEST(FrameLink, LostAckMakesADuplicateThatIsAckedButNotApplied) {
   EXPECT_EQ(p.b.injected_losses(), 1u);
 }
 
+// A sender that restarts (a new process, a new ephemeral port) numbers its
+// frames from 0 again: they must be taken as new, not as stale, while a
+// stale frame from the same sender is still refused.
+TEST(FrameLink, ASenderOnANewAddressRestartsTheSequences) {
+  Pair p;
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(p.a.send(valve(0, k), p.b.local_endpoint()));
+    p.settle("the first sender");
+  }
+  ASSERT_EQ(p.applied.size(), 5u);
+  FrameLink restarted(UdpSocket::bind("127.0.0.1", 0), {"test.a2", {0, 1}, {}, true, 3ms, 20},
+                      nullptr);
+  ASSERT_TRUE(restarted.send(valve(0, 5), p.b.local_endpoint()));  // its sequence 0
+  ASSERT_TRUE(restarted.send(valve(0, 6), p.b.local_endpoint()));  // 1
+  const auto deadline = Clock::now() + 5s;
+  for (int i = 0; i < 20000 && Clock::now() < deadline && p.applied.size() < 7; ++i) {
+    p.b.pump(200us);
+    restarted.pump(200us);
+  }
+  ASSERT_EQ(p.applied.size(), 7u) << "the restarted sender's frames were refused";
+  EXPECT_EQ(p.applied[5].header.step, 5);
+  EXPECT_EQ(p.applied[6].header.step, 6);
+  EXPECT_EQ(p.b.receiver().count(RejectReason::stale), 0u);
+  // The first sender again, with its sequence 5: new for the link again.
+  ASSERT_TRUE(p.a.send(valve(0, 7), p.b.local_endpoint()));
+  p.settle("the first sender again");
+  EXPECT_EQ(p.applied.size(), 8u);
+}
+
 TEST(FrameLink, GivesUpAfterMaxResendsWhenThePeerIsGone) {
   Pair p(1ms, 3);
   p.b.set_loss([](std::span<const std::uint8_t>) { return true; });  // every ack lost

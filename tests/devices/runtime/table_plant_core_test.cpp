@@ -218,6 +218,9 @@ TEST(TablePlantCore, ValveFramesThatDoNotFitAreRefused) {
   g.period = 0.25;
   EXPECT_EQ(rig.plant.apply(g), ValveFrameVerdict::period_mismatch);
   g = f;
+  g.header.step = 1'000'000'000'000;  // one well-formed frame far ahead must not lock the board
+  EXPECT_EQ(rig.plant.apply(g), ValveFrameVerdict::too_early);
+  g = f;
   g.header.step = 1;
   EXPECT_EQ(rig.plant.apply(g), ValveFrameVerdict::applied);  // waits for step 1
   EXPECT_EQ(rig.plant.apply(f), ValveFrameVerdict::late) << "older than the frame kept";

@@ -15,11 +15,18 @@
 // checked it; everything dropped is counted there.
 //
 // Acks are filtered by sequence per agent like any frame, so one link takes
-// acks from a single peer (each device link above has one). Single-threaded.
+// acks from a single peer (each device link above has one). When frames of
+// an agent and type start to come from another address (the peer restarted
+// on a new port), that agent's and type's sequences restart, so the new
+// sender's frames are not all taken for stale ones; logged once per change.
+// The protocol does not authenticate: anything on the network that can
+// reach the port can send well-formed frames. Single-threaded.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -95,6 +102,9 @@ class FrameLink {
   std::function<bool(std::span<const std::uint8_t>)> loss_;
   // The ack counter per served agent (parallel to options_.agents).
   std::vector<std::uint32_t> ack_sequences_;
+  // Who last sent an accepted frame, per served agent and type (index type - 1).
+  std::vector<std::array<std::optional<Ipv4Endpoint>, 3>> senders_;
+  void follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from);
   std::uint64_t injected_losses_ = 0;
   std::uint64_t acks_sent_ = 0;
 };

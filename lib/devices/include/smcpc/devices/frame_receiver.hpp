@@ -106,6 +106,9 @@ class FrameReceiver {
   /// new whatever its sequence. For (re)activation, when a sender may have
   /// restarted from 0. Counters are kept.
   void reset_sequences() noexcept;
+  /// The same for one agent and frame type (a sender that restarted);
+  /// no-op for an agent not served.
+  void reset_sequences(std::uint16_t agent, FrameType type) noexcept;
 
   /// Writes a line now for every reason with drops not yet logged (at the
   /// end of a run, so the last second's drops are not lost).

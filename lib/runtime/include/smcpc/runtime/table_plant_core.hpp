@@ -50,6 +50,10 @@ namespace smcpc::runtime {
 
 struct TablePlantOptions {
   bool capture_between_steps = false;  ///< frames at the full capture rate (see above)
+  /// A valve frame for a step further ahead of the last one advanced is
+  /// refused (too_early): kept, it would make every real frame after it
+  /// look late and hold that ABS's valves closed. [steps], >= 1.
+  Step max_steps_ahead = 64;
 };
 
 /// Why apply() did not take a valve frame.
@@ -59,8 +63,9 @@ enum class ValveFrameVerdict : std::uint8_t {
   wrong_valve_count,  ///< valve_count differs from the ABS's thrusters
   period_mismatch,    ///< period differs from T (relative 1e-9)
   late,               ///< for a step already advanced, or older than the frame kept
+  too_early,          ///< more than max_steps_ahead after the last step advanced
 };
-inline constexpr std::size_t kValveFrameVerdicts = 5;
+inline constexpr std::size_t kValveFrameVerdicts = 6;
 
 struct TableCounters {
   std::array<std::uint64_t, kValveFrameVerdicts> frames{};  ///< by verdict
