@@ -119,6 +119,8 @@ int run(const service::DaemonArgs& args) {
       json.field("holding_steps", static_cast<long long>(c.holding_steps));
       json.field("fail_safe_steps", static_cast<long long>(c.fail_safe_steps));
       json.field("waiting_steps", static_cast<long long>(c.waiting_steps));
+      // Steps whose wrench was out of the valves' reach (saturation rule).
+      json.field("saturated_steps", static_cast<long long>(c.saturated_steps));
       json.end_object();
     }
     json.end_object();

@@ -267,6 +267,11 @@ void ActuatorGatewayCore::on_pose(const PoseSample& p) noexcept {
   for (auto& b : boards_) {
     if (b->spec.agent != p.agent) continue;
     if (!std::isfinite(p.phi) || (b->have_pose && p.step < b->pose_step)) return;
+    // As for commands (rule 6): a pose far from the current step would
+    // otherwise win over every real one after it and freeze the attitude.
+    if (p.step > current_ + options_.max_step_distance ||
+        p.step < current_ - options_.max_step_distance)
+      return;
     b->phi = p.phi;
     b->pose_step = p.step;
     b->have_pose = true;

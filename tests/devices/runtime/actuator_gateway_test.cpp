@@ -226,6 +226,8 @@ TEST(ActuatorGatewayCore, AllocatesWithTheAttitudeOfTheNewestPose) {
   auto g = make_gateway(3);
   g.on_pose({0, 0, 0.0, 0.0, std::numbers::pi / 2});
   g.on_pose({0, -5, 0.0, 0.0, 1.0});  // older: ignored
+  // Far ahead (a wrong stamp): ignored, else it would freeze the attitude.
+  g.on_pose({0, 1'000'000'000, 0.0, 0.0, 2.0});
   g.on_command(command(0, 0));
   const auto& out = g.step(0)[0];
   EXPECT_EQ(out.phi, std::numbers::pi / 2);

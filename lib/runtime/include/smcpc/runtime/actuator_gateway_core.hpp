@@ -148,8 +148,9 @@ class ActuatorGatewayCore {
   /// outdated, the reason when it is rejected. Never throws.
   std::optional<CommandReject> on_command(const CommandSample& command);
 
-  /// A pose from the bus: the attitude for rule 7. Non-finite or older poses
-  /// and other agents are ignored.
+  /// A pose from the bus: the attitude for rule 7. Non-finite or older poses,
+  /// poses more than max_step_distance from the current step, and other
+  /// agents are ignored.
   void on_pose(const PoseSample& pose) noexcept;
 
   /// Runs step k for every agent (rules 1-8); steps increase. The outputs
