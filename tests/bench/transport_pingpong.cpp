@@ -1,7 +1,7 @@
 // transport_pingpong: round-trip latency and sustained throughput of a
 // pose-sized sample through our bus (any backend, or two different ones).
 //
-//   transport_pingpong --vendor V --domain D --role pong [--seconds S]
+//   transport_pingpong --vendor V --domain D --role pong [--seconds S] [--delivery waitset]
 //   transport_pingpong --vendor V --domain D --role ping --mode rtt [--count N]
 //   transport_pingpong --vendor V --domain D --role ping --mode throughput [--count N]
 //
@@ -35,6 +35,7 @@ struct Args {
   std::string vendor, role, mode = "rtt";
   int domain = 0, count = 5000;
   double seconds = 60;
+  bool waitset = false;  // --delivery waitset|listener
 };
 
 bool matched(transport::DdsBus& bus, transport::Topic out, transport::Topic in) {
@@ -63,7 +64,8 @@ int pong(transport::DdsBus& bus, const Args& a) {
   }));
   const auto deadline = Clock::now() + std::chrono::duration<double>(a.seconds);
   while (!done.load() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
-  if (!done.load()) std::fprintf(stderr, "pong: %ld samples of a flood had arrived\n", received.load());
+  if (!done.load())
+    std::fprintf(stderr, "pong: %ld samples of a flood had arrived\n", received.load());
   return done.load() ? 0 : 3;
 }
 
@@ -126,9 +128,12 @@ int main(int argc, char** argv) {
       a.count = std::atoi(v.c_str());
     else if (k == "--seconds")
       a.seconds = std::atof(v.c_str());
+    else if (k == "--delivery")
+      a.waitset = v == "waitset";
   }
   transport::DdsOptions o;
   o.domain_id = a.domain;
+  o.delivery = a.waitset ? transport::Delivery::waitset : transport::Delivery::listener;
   o.qos = transport::QosPolicy::defaults(
       std::max(16, a.mode == "throughput" || a.role == "pong" ? 200000 : 16));
   try {
