@@ -17,7 +17,8 @@ std::unique_ptr<runtime::Bus> device_bus(const config::Scenario& scenario, const
   if (vendor == "inprocess") {
     throw std::invalid_argument(
         std::string(program) + " talks to the other processes over DDS: " +
-        "set transport.vendor to fastdds or cyclonedds (or SMCPC_DDS_VENDOR)");
+        "set transport.vendor to fastdds or cyclonedds (or SMCPC_DDS_VENDOR; "
+        "config/devices-example.yaml is an example)");
   }
   return transport::make_bus(vendor, transport::dds_options(scenario));
 }

@@ -38,7 +38,7 @@ int run(const service::DaemonArgs& args) {
     throw std::invalid_argument(
         "the table process simulates valves as pulses: set plant.model to table in " +
         scenario->source + " (or --set plant.model=table); 'discrete' is the exact model that " +
-        "`smcpc simulate` runs in process");
+        "`smcpc simulate` runs in process (config/devices-example.yaml is a table scenario)");
   }
   auto bus = service::device_bus(*scenario, kProgram);
   // In realtime every frame of the capture clock is sent, the in-between

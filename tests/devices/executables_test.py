@@ -77,6 +77,19 @@ def main():
     rc, out, err = run([exe, "--config", inprocess, "--set", "transport.vendor=cyclonedds"])
     expect(rc == 1 and "--agent NAME" in err, "no --agent: says which flag is missing")
 
+    # The shipped example runs as it is (ports and domain moved off the
+    # defaults so that parallel tests cannot collide).
+    example = os.path.join(here, "..", "..", "config", "devices-example.yaml")
+    moved = ["--set", "devices.plant.port=47600", "--set", "devices.sensor_gateway.port=47601",
+             "--set", "transport.domain_id=220", "--seconds", "1.5"]
+    for prog in PROGRAMS:
+        stats = os.path.join(tmp, prog + ".json")
+        extra = ["--agent", "abs1", "--agent", "abs2", "--agent", "abs3"] if "actuator" in prog else []
+        rc, out, err = run([os.path.join(bin_dir, prog), "--config", example, "--stats", stats] +
+                           moved + extra)
+        expect(rc == 0 and os.path.exists(stats),
+               prog + " runs config/devices-example.yaml (exit %s: %r)" % (rc, err[-300:]))
+
     if failures:
         print("%d check(s) failed" % len(failures))
         sys.exit(1)
