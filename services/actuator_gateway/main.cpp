@@ -75,18 +75,28 @@ int run(const service::DaemonArgs& args) {
   for (const auto& a : agents) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
   link_options.takes = {};  // it only sends; acks are taken (lockstep)
   link_options.reliable = false;
+  // Each agent's board: its own address (agents[*].board, a real board) or
+  // the simulated table's (devices.plant).
+  std::vector<devices::Ipv4Endpoint> boards;
+  bool local = true;
+  for (const auto& a : agents) {
+    const auto& agent = scenario->agents[static_cast<std::size_t>(a.agent)];
+    const config::UdpEndpoint& board = agent.board ? *agent.board : scenario->devices.plant;
+    boards.push_back(service::endpoint(board));
+    local = local && board.host.rfind("127.", 0) == 0;
+  }
   // An ephemeral port, where the boards answer (acks, lockstep): on loopback
-  // when the boards are on loopback, else on every interface, so that the
-  // boards' address may be another host's.
-  const bool local = scenario->devices.plant.host.rfind("127.", 0) == 0;
+  // when every board is on loopback, else on every interface, so that a
+  // board may be on another host.
   devices::FrameLink link(
       devices::UdpSocket::bind(local ? scenario->devices.plant.host : "0.0.0.0", 0), link_options,
       [](const devices::Frame&, const devices::Ipv4Endpoint&) {});
-  const auto boards = service::endpoint(scenario->devices.plant);
   std::string names;
-  for (const auto& a : agents) names += (names.empty() ? "" : ", ") + a.name;
-  spdlog::info("actuator_gateway: boards of {}, listening on {}, valve frames to {}", names,
-               devices::to_string(link.local_endpoint()), devices::to_string(boards));
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    names += (names.empty() ? "" : ", ") + agents[i].name + " at " + devices::to_string(boards[i]);
+  }
+  spdlog::info("actuator_gateway: listening on {}, valve frames to the boards of {}",
+               devices::to_string(link.local_endpoint()), names);
 
   service::StepClock clock(scenario->timing.sample_time, 0.25, args.epoch, args.seconds);
   const long steps = scenario->timing.steps();
@@ -99,7 +109,8 @@ int run(const service::DaemonArgs& args) {
     }
     {
       const std::lock_guard<std::mutex> lock(core);
-      for (const auto& out : gateway.step(k)) link.send(out.frame, boards);
+      const auto outputs = gateway.step(k);  // one per agent, in construction order
+      for (std::size_t i = 0; i < outputs.size(); ++i) link.send(outputs[i].frame, boards[i]);
     }
     ++ran;
   }

@@ -63,6 +63,15 @@ int run(const service::DaemonArgs& args) {
           ++verdicts[static_cast<int>(plant.apply(*valve))];
       });
   const auto sensor = service::endpoint(scenario->devices.sensor_gateway);
+  for (const auto& a : scenario->agents) {
+    if (a.board && (a.board->host != scenario->devices.plant.host ||
+                    a.board->port != scenario->devices.plant.port)) {
+      spdlog::warn(
+          "plant: {}'s valve board is at {}:{} (agents[*].board), not on this table's "
+          "devices.plant: its valves stay closed here",
+          a.name, a.board->host, a.board->port);
+    }
+  }
   spdlog::info("plant: {} ABS, listening on {}, pose frames to {} ({} per step)", plant.agents(),
                devices::to_string(link.local_endpoint()), devices::to_string(sensor),
                plant.frames_per_step());

@@ -6,6 +6,8 @@ errors with file:line:column, and the checks made before any socket opens.
 """
 
 import os
+import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -89,6 +91,33 @@ def main():
                            moved + extra)
         expect(rc == 0 and os.path.exists(stats),
                prog + " runs config/devices-example.yaml (exit %s: %r)" % (rc, err[-300:]))
+
+    # agents[*].board: abs2's frames go to its own board, the others' to the
+    # table (devices.plant); both addresses held here.
+    socks = {}
+    for port in (47602, 47611):
+        sk = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        sk.bind(("127.0.0.1", port))
+        sk.settimeout(0.0)
+        socks[port] = sk
+    rc, out, err = run([os.path.join(bin_dir, "smcpc-actuator-gateway"), "--config", example,
+                        "--set", "devices.plant.port=47602", "--set", "devices.sensor_gateway.port=47603",
+                        "--set", "transport.domain_id=221", "--set", "agents.abs2.board.host=127.0.0.1",
+                        "--set", "agents.abs2.board.port=47611", "--seconds", "1.5",
+                        "--agent", "abs1", "--agent", "abs2", "--agent", "abs3"])
+    expect(rc == 0, "the gateway with a board address runs (exit %s: %r)" % (rc, err[-300:]))
+    agents_at = {}
+    for port, sk in socks.items():
+        seen = set()
+        while True:
+            try:
+                d = sk.recv(2048)
+            except BlockingIOError:
+                break
+            seen.add(struct.unpack_from("<H", d, 8)[0])
+        agents_at[port] = seen
+    expect(agents_at[47611] == {1}, "abs2's frames at its board only (got %r)" % agents_at)
+    expect(agents_at[47602] == {0, 2}, "abs1's and abs3's at the table (got %r)" % agents_at)
 
     if failures:
         print("%d check(s) failed" % len(failures))

@@ -31,9 +31,9 @@ constexpr std::string_view kHorizonKeys[] = {"Nu", "Ny"};
 constexpr std::string_view kObserverKeys[] = {"kind", "process_noise", "measurement_noise",
                                               "poles"};
 constexpr std::string_view kObserverKinds[] = {"kalman", "poles"};
-constexpr std::string_view kAgentKeys[] = {"name",         "mass",           "inertia", "plant",
-                                           "sensor_delay", "actuator_delay", "initial", "reference",
-                                           "neighbors",    "controller"};
+constexpr std::string_view kAgentKeys[] = {"name",      "mass",         "inertia",        "plant",
+                                           "board",     "sensor_delay", "actuator_delay", "initial",
+                                           "reference", "neighbors",    "controller"};
 constexpr std::string_view kBodyKeys[] = {"mass", "inertia"};
 constexpr std::string_view kPlantKeys[] = {"model", "substeps", "thrusters", "disturbance",
                                            "vicon"};
@@ -526,6 +526,17 @@ class Parser {
       }
       if (const Cursor* c = m->find("plant")) {
         read_body(*c, agent.plant);
+      }
+      if (const Cursor* c = m->find("board")) {
+        UdpEndpoint board{"", 0};
+        const EndpointRead read = read_endpoint(*c, board);
+        if (read.ok && (board.host.empty() || !read.port)) {
+          r_.fail(*c,
+                  "expected a board address with both host and port, such as "
+                  "{host: 192.168.1.21, port: 8899}");
+        } else if (read.ok) {
+          agent.board = board;
+        }
       }
       if (const Cursor* c = m->require("sensor_delay")) {
         agent.sensor_delay = r_.steps(*c).value_or(0);

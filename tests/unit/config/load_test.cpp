@@ -271,7 +271,15 @@ TEST(LoadScenario, PlantAndDevicesRoundTrip) {
   const std::string abs3 = "  - {name: abs3, mass: 1, inertia: 1,";
   yaml.replace(yaml.find(abs3), abs3.size(),
                "  - {name: abs3, mass: 1, inertia: 1, plant: {mass: 3},");
+  const std::string abs1 = "  - {name: abs1, mass: 1, inertia: 1,";
+  ASSERT_NE(yaml.find(abs1), std::string::npos);
+  yaml.replace(yaml.find(abs1), abs1.size(),
+               "  - {name: abs1, mass: 1, inertia: 1, board: {host: 192.168.1.21, port: 8899},");
   const Scenario s = load_scenario_from_string(yaml, "devices.yaml");
+  ASSERT_TRUE(s.agents[0].board.has_value());
+  EXPECT_EQ(s.agents[0].board->host, "192.168.1.21");
+  EXPECT_EQ(s.agents[0].board->port, 8899);
+  EXPECT_FALSE(s.agents[1].board.has_value()) << "no board: the table's devices.plant";
 
   const PlantConfig& p = s.plant;
   EXPECT_EQ(p.model, PlantModel::table);

@@ -100,6 +100,12 @@ struct Pose {
   double phi = 0.0;  ///< [rad]
 };
 
+/// A UDP address.
+struct UdpEndpoint {
+  std::string host = "127.0.0.1";  ///< IPv4 dotted quad
+  int port = 0;                    ///< 1..65535
+};
+
 /// The true body where it differs from the controller's model (plant.model:
 /// table only); unset: the agent's mass / inertia.
 struct BodyOverride {
@@ -112,6 +118,9 @@ struct Agent {
   double mass = 0.0;     ///< [kg], > 0 (the controller's model, and the plant's unless overridden)
   double inertia = 0.0;  ///< [kg m^2], > 0
   BodyOverride plant;    ///< agents[*].plant: the true body on the table
+  /// agents[*].board: this ABS's valve board when it is not the simulated
+  /// table (devices.plant): a real USR-C322 has an address of its own.
+  std::optional<UdpEndpoint> board;
   int sensor_delay = 0;  ///< s_i [steps]
   int actuator_delay = 0;  ///< a_i [steps]
   Pose initial;
@@ -165,11 +174,6 @@ struct PlantConfig {
   ViconConfig vicon;
 };
 
-/// A UDP address.
-struct UdpEndpoint {
-  std::string host = "127.0.0.1";  ///< IPv4 dotted quad
-  int port = 0;                    ///< 1..65535
-};
 
 /// One actuator-gateway process and the boards (agents) it drives.
 struct ActuatorGatewayConfig {
