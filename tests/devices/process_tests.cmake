@@ -25,3 +25,10 @@ add_test(NAME devices_process_chain
                  ${_robust_domain} ${_robust_port})
 set_tests_properties(devices_process_chain PROPERTIES LABELS devices TIMEOUT 120
                      ENVIRONMENT "${_robust_env}")
+
+# The systemd units under deploy/ start what the build makes, with options it takes.
+add_test(NAME devices_deploy_units
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/deploy_test.py ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/deploy)
+set_tests_properties(devices_deploy_units PROPERTIES LABELS devices TIMEOUT 60
+                     ENVIRONMENT "${_robust_env}")
