@@ -1,5 +1,6 @@
 #include "daemon_args.hpp"
 
+#include "arg_walker.hpp"
 #include "stop_signal.hpp"
 
 #include <algorithm>
@@ -10,10 +11,6 @@
 namespace smcpc::service {
 
 namespace {
-
-struct UsageError {
-  std::string message;
-};
 
 // Bounded so that every time derived from it fits the clocks' integer
 // nanoseconds (about 292 years).
@@ -36,20 +33,9 @@ DaemonArgs parse(int argc, char** argv, const std::vector<std::string>& allowed)
   const auto takes = [&](const std::string& flag) {
     return flag == "--config" || std::find(allowed.begin(), allowed.end(), flag) != allowed.end();
   };
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    const auto eq = arg.find('=');
-    const bool inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (inline_value) {
-      value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-    }
-    const auto next_value = [&]() -> std::string {
-      if (inline_value) return value;
-      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
-      return argv[++i];
-    };
+  ArgWalker w(argc, argv, 1);
+  while (w.next()) {
+    const std::string& arg = w.arg();
     if (arg == "--help" || arg == "-h") {
       a.help = true;
     } else if (arg.rfind("-", 0) != 0) {
@@ -59,20 +45,20 @@ DaemonArgs parse(int argc, char** argv, const std::vector<std::string>& allowed)
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (arg == "--config") {
       if (!a.config.empty()) throw UsageError{"--config given twice"};
-      a.config = next_value();
+      a.config = w.value();
     } else if (arg == "--set") {
-      a.overrides.push_back(next_value());
+      a.overrides.push_back(w.value());
     } else if (arg == "--agent") {
-      const std::string name = next_value();
+      const std::string name = w.value();
       if (std::find(a.agents.begin(), a.agents.end(), name) != a.agents.end())
         throw UsageError{"--agent " + name + " given twice"};
       a.agents.push_back(name);
     } else if (arg == "--stats") {
-      a.stats = next_value();
+      a.stats = w.value();
     } else if (arg == "--seconds") {
-      a.seconds = positive_seconds(arg, next_value(), 1e7);
+      a.seconds = positive_seconds(arg, w.value(), 1e7);
     } else if (arg == "--epoch") {
-      a.epoch = positive_seconds(arg, next_value(), 4e9);  // before the year 2096
+      a.epoch = positive_seconds(arg, w.value(), 4e9);  // before the year 2096
     }
   }
   if (!a.help && a.config.empty()) throw UsageError{"missing --config FILE"};

@@ -10,28 +10,17 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
   auto takes = [&](const std::string& flag) {
     return std::find(allowed.begin(), allowed.end(), flag) != allowed.end();
   };
-  for (int i = first; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    const auto eq = arg.find('=');
-    const bool inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (inline_value) {
-      value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-    }
-    auto next_value = [&]() -> std::string {
-      if (inline_value) return value;
-      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
-      return argv[++i];
-    };
+  service::ArgWalker w(argc, argv, first);
+  while (w.next()) {
+    const std::string& arg = w.arg();
     if (arg == "--help" || arg == "-h") {
       a.help = true;
     } else if (arg.rfind("--", 0) == 0 && !takes(arg)) {
       throw UsageError{"unknown option '" + arg + "'"};
     } else if (arg == "--set") {
-      a.overrides.push_back(next_value());
+      a.overrides.push_back(w.value());
     } else if (arg == "--out") {
-      a.out = next_value();
+      a.out = w.value();
     } else if (arg == "--allow-unstable") {
       a.allow_unstable = true;
     } else if (arg == "--json") {

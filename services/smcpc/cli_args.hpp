@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "arg_walker.hpp"
+
 namespace smcpc::cli {
 
 struct Args {
@@ -17,10 +19,8 @@ struct Args {
   bool help = false;                   ///< --help / -h
 };
 
-/// Thrown for a malformed command line; the message says what was expected.
-struct UsageError {
-  std::string message;
-};
+/// Thrown for a malformed command line (shared with the daemons).
+using UsageError = service::UsageError;
 
 /// Parses argv[first..argc); `allowed` lists the flags this subcommand takes.
 Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& allowed);

@@ -121,7 +121,7 @@ struct Agent {
   /// agents[*].board: this ABS's valve board when it is not the simulated
   /// table (devices.plant): a real USR-C322 has an address of its own.
   std::optional<UdpEndpoint> board;
-  int sensor_delay = 0;  ///< s_i [steps]
+  int sensor_delay = 0;    ///< s_i [steps]
   int actuator_delay = 0;  ///< a_i [steps]
   Pose initial;
   control::AgentReference reference;
@@ -173,7 +173,6 @@ struct PlantConfig {
   DisturbanceConfig disturbance;
   ViconConfig vicon;
 };
-
 
 /// One actuator-gateway process and the boards (agents) it drives.
 struct ActuatorGatewayConfig {
