@@ -19,6 +19,12 @@ add_subdirectory(fuzz)
 # Transport tests (label `transport`).
 add_subdirectory(transport)
 
+# Process supervisor of `smcpc launch` (label `launch`).
+add_subdirectory(launch)
+
+# `smcpc launch` end to end, real processes over DDS and UDP (label `e2e`).
+add_subdirectory(e2e)
+
 if(SMCPC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

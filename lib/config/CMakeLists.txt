@@ -5,6 +5,7 @@ add_library(smcpc_config STATIC
   src/load.cpp
   src/overrides.cpp
   src/parse.cpp
+  src/parse_launch.cpp
   src/reader.cpp
   src/scenario.cpp
   src/suggest.cpp

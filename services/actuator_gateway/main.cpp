@@ -8,15 +8,19 @@
 
 #include <spdlog/spdlog.h>
 
-#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "lockstep_wait.hpp"
+#include "run_member.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/actuator_gateway_core.hpp"
 #include "smcpc/runtime/device_config.hpp"
+#include "smcpc/runtime/ideal_gateway_core.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -24,57 +28,126 @@ using namespace smcpc;
 
 constexpr const char* kProgram = "smcpc-actuator-gateway";
 constexpr const char* kUsage =
-    "usage: smcpc-actuator-gateway --config FILE --agent NAME [--agent NAME]...\n"
-    "                              [--set key=value]... [--stats FILE] [--seconds S] [--epoch "
-    "E]\n\n"
-    "Drives the valve boards of the named agents: command samples in (transport.vendor),\n"
-    "one valve frame per agent per step out to devices.plant (UDP). Realtime: step k is\n"
-    "sent at kT + T/4 from its start, until timing.duration, --seconds or SIGINT/SIGTERM.\n"
-    "--stats FILE: counters as JSON at exit. --epoch E: step 0 at wall-clock E [s since\n"
-    "1970], shared by every process of a run.\n\n"
+    "usage: smcpc-actuator-gateway --config FILE (--gateway NAME | --agent NAME [--agent "
+    "NAME]...)\n"
+    "                              [--set key=value]... [--stats FILE] [--seconds S]\n"
+    "                              [--epoch E] [--await-peers]\n\n"
+    "Drives the boards of one gateway of devices.actuator_gateways (--gateway; one per\n"
+    "agent, named after it, when there is none) or of the named agents: command\n"
+    "samples in (transport.vendor, or launch.vendors.NAME), one frame per agent per\n"
+    "step out to its board (agents[*].board, else devices.plant; UDP): a valve frame\n"
+    "(plant.model table) or the commanded wrench (discrete). lockstep: waits for every\n"
+    "peer of the run, then sends step k once its commands are in. realtime: step k at\n"
+    "--epoch E + kT + T/4 (E: wall-clock s since 1970, shared by every process of a\n"
+    "run; default: its start), until timing.duration, --seconds or SIGINT/SIGTERM;\n"
+    "--await-peers waits for the peers first. --stats FILE: counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
-std::vector<runtime::GatewayAgent> chosen_agents(const config::Scenario& scenario,
-                                                 const std::vector<std::string>& names) {
-  if (names.empty()) throw std::invalid_argument("give the boards to drive: --agent NAME");
+// The agents of --gateway NAME (a process of the topology), or the --agent
+// names; and the process's name: the gateway's, or the one gateway of the
+// topology that has exactly those agents, or the names joined by '+'.
+struct Chosen {
+  std::vector<runtime::GatewayAgent> agents;
+  std::string name;
+  bool in_topology = false;
+};
+
+Chosen choose(const config::Scenario& scenario, const service::DaemonArgs& args) {
   const auto all = runtime::gateway_agents(scenario, runtime::thruster_layout(scenario));
-  std::vector<runtime::GatewayAgent> chosen;
-  for (const auto& name : names) {
-    const int i = scenario.agent_index(name);
-    if (i < 0) {
+  const auto topology = runtime::plan_topology(scenario);
+  Chosen c;
+  std::vector<int> indices;
+  if (args.gateway) {
+    if (!args.agents.empty())
+      throw std::invalid_argument("give --gateway NAME or --agent, not both");
+    const auto* p = topology.find(runtime::ProcessKind::actuator_gateway, *args.gateway);
+    if (p == nullptr) {
       std::string known;
-      for (const auto& a : scenario.agents) known += (known.empty() ? "" : ", ") + a.name;
-      throw std::invalid_argument("--agent " + name + ": no such agent in " + scenario.source +
-                                  " (it has " + known + ")");
+      for (const auto& q : topology.processes) {
+        if (q.kind == runtime::ProcessKind::actuator_gateway)
+          known += (known.empty() ? "" : ", ") + q.name;
+      }
+      throw std::invalid_argument("--gateway " + *args.gateway + ": no such actuator gateway in " +
+                                  scenario.source + " (it has " + known + ")");
     }
-    chosen.push_back(all[static_cast<std::size_t>(i)]);
+    indices = p->agents;
+  } else {
+    if (args.agents.empty())
+      throw std::invalid_argument("give the boards to drive: --gateway NAME or --agent NAME");
+    for (const auto& name : args.agents) {
+      const int i = scenario.agent_index(name);
+      if (i < 0) {
+        std::string known;
+        for (const auto& a : scenario.agents) known += (known.empty() ? "" : ", ") + a.name;
+        throw std::invalid_argument("--agent " + name + ": no such agent in " + scenario.source +
+                                    " (it has " + known + ")");
+      }
+      indices.push_back(i);
+    }
   }
-  return chosen;
+  for (int i : indices) c.agents.push_back(all[static_cast<std::size_t>(i)]);
+  for (const auto& p : topology.processes) {
+    if (p.kind == runtime::ProcessKind::actuator_gateway && p.agents == indices) {
+      c.name = p.name;
+      c.in_topology = true;
+    }
+  }
+  if (!c.in_topology) {
+    for (const auto& name : args.agents) c.name += (c.name.empty() ? "" : "+") + name;
+  }
+  return c;
 }
 
 int run(const service::DaemonArgs& args) {
   const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
   if (!scenario) return 2;
-  const auto agents = chosen_agents(*scenario, args.agents);
-  runtime::ActuatorGatewayCore gateway(agents, runtime::gateway_options(*scenario));
-  // Commands and poses arrive on the bus's delivery thread; the core is
-  // single-threaded. Declared before the bus so that the bus, and with it
-  // every delivery thread, is gone before the core and its lock.
-  std::mutex core;
-  auto bus = service::device_bus(*scenario, kProgram);
-  bus->subscribe(runtime::Handler<runtime::CommandSample>([&](const runtime::CommandSample& c) {
-    const std::lock_guard<std::mutex> lock(core);
-    gateway.on_command(c);
-  }));
-  bus->subscribe(runtime::Handler<runtime::PoseSample>([&](const runtime::PoseSample& p) {
-    const std::lock_guard<std::mutex> lock(core);
-    gateway.on_pose(p);
+  const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
+  const bool table = scenario->plant.model == config::PlantModel::table;
+  const Chosen chosen = choose(*scenario, args);
+  const auto& agents = chosen.agents;
+  if ((lockstep || args.await_peers) && !chosen.in_topology) {
+    throw std::invalid_argument(
+        "these boards are not one actuator gateway of the topology of " + scenario->source +
+        " (devices.actuator_gateways), so there is no run for them to wait for; name one with "
+        "--gateway NAME");
+  }
+  // plant.model table: valve boards (allocation, pulses, fail-safe);
+  // discrete: the ideal actuator, the commanded wrench as it is.
+  std::optional<runtime::ActuatorGatewayCore> valves;
+  std::optional<runtime::IdealActuatorGatewayCore> ideal;
+  if (table) {
+    valves.emplace(agents, runtime::gateway_options(*scenario));
+  } else {
+    std::vector<runtime::AgentId> ids;
+    for (const auto& a : agents) ids.push_back(static_cast<runtime::AgentId>(a.agent));
+    ideal.emplace(std::move(ids));
+  }
+  // Declared after the core: the bus, and with it every delivery thread, is
+  // gone before the core. Handlers run on this thread (drain()).
+  service::RunMember member(*scenario, runtime::ProcessKind::actuator_gateway, chosen.name,
+                            kProgram, !chosen.in_topology);
+  member.bus().subscribe(
+      runtime::Handler<runtime::CommandSample>([&](const runtime::CommandSample& c) {
+        if (valves) {
+          valves->on_command(c);
+        } else if (ideal->serves(c.agent)) {
+          ideal->on_command(c);
+        }
+      }));
+  // Poses: the valves' allocation needs the attitude; and in lockstep step k
+  // waits for the pose of k, so that no frame reaches a board before the
+  // plant has advanced the step before it (a board keeps only its newest).
+  member.bus().subscribe(runtime::Handler<runtime::PoseSample>([&](const runtime::PoseSample& p) {
+    if (valves) valves->on_pose(p);
   }));
   devices::FrameLinkOptions link_options;
   link_options.name = "actuator_gateway.link";
   for (const auto& a : agents) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
   link_options.takes = {};  // it only sends; acks are taken (lockstep)
-  link_options.reliable = false;
+  link_options.reliable = lockstep;
+  link_options.max_resends = service::max_resends(*scenario);
+  link_options.resend_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(scenario->devices.resend_timeout));
   // Each agent's board: its own address (agents[*].board, a real board) or
   // the simulated table's (devices.plant).
   std::vector<devices::Ipv4Endpoint> boards;
@@ -97,33 +170,77 @@ int run(const service::DaemonArgs& args) {
   }
   spdlog::info("actuator_gateway: listening on {}, valve frames to the boards of {}",
                devices::to_string(link.local_endpoint()), names);
+  if ((lockstep || args.await_peers) && !member.await_peers()) return 0;
 
+  // Lockstep: step k needs each agent's command for step k (computed a_i
+  // steps before; none before a_i) and its pose of k (see above).
+  std::vector<service::Need> needs;
+  auto needs_at = [&](runtime::Step k) {
+    needs.clear();
+    for (const auto& a : agents) {
+      const auto id = static_cast<runtime::AgentId>(a.agent);
+      const int delay = scenario->agents[static_cast<std::size_t>(a.agent)].actuator_delay;
+      if (k - delay >= 0) needs.push_back({runtime::SampleKind::command, id, k});
+      needs.push_back({runtime::SampleKind::pose, id, k});
+    }
+  };
   service::StepClock clock(scenario->timing.sample_time, 0.25, args.epoch, args.seconds);
   const long steps = scenario->timing.steps();
   long ran = 0;
   std::string reason = "the scenario ended";
-  for (runtime::Step k = 0; k < steps; ++k) {
-    if (!clock.wait_for_step(k, link)) {
-      reason = clock.stop_reason();
+  const runtime::Step first = lockstep ? 0 : clock.first_step();
+  if (first > 0) spdlog::info("actuator_gateway: joining the run at step {}", first);
+  for (runtime::Step k = first; k < steps; ++k) {
+    bool go = true;
+    if (lockstep) {
+      needs_at(k);
+      go = service::await_samples(member, k, needs,
+                                  [&] { link.pump(std::chrono::nanoseconds::zero()); });
+    } else {
+      go = clock.wait_for_step(k, [&](service::StepClock::Clock::duration d) {
+        link.pump(d);
+        member.bus().drain();
+      });
+    }
+    if (!go) {
+      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
       break;
     }
-    {
-      const std::lock_guard<std::mutex> lock(core);
-      const auto outputs = gateway.step(k);  // one per agent, in construction order
+    // One frame per agent, in construction order.
+    if (valves) {
+      const auto outputs = valves->step(k);
       for (std::size_t i = 0; i < outputs.size(); ++i) link.send(outputs[i].frame, boards[i]);
+    } else {
+      const auto frames = ideal->step(k);
+      for (std::size_t i = 0; i < frames.size(); ++i) link.send(frames[i], boards[i]);
     }
     ++ran;
+    member.set_deadline_misses(clock.deadline_misses());
+    member.report(k, runtime::StatusSample::State::running);
   }
+  service::settle_link(link, lockstep);
+  member.report(ran - 1, runtime::StatusSample::State::stopping, true);
   link.receiver().log_pending();
   spdlog::info("actuator_gateway: stopped after {} steps ({}), {} datagrams dropped", ran, reason,
                link.receiver().total());
   service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
+    json.field("deadline_misses", clock.deadline_misses());
     json.key("agents").begin_object();
-    const std::lock_guard<std::mutex> lock(core);
     for (const auto& a : agents) {
-      const auto& c = gateway.counters(a.agent);
       json.key(a.name).begin_object();
-      json.field("state", runtime::gateway_state_name(gateway.state(a.agent)));
+      if (ideal) {
+        const auto& c = ideal->counters(static_cast<runtime::AgentId>(a.agent));
+        json.field("commands_queued", static_cast<long long>(c.queued));
+        json.field("commands_duplicate", static_cast<long long>(c.duplicates));
+        json.field("commands_stale", static_cast<long long>(c.stale));
+        json.field("wrench_frames", static_cast<long long>(c.frames));
+        json.field("waiting_steps", static_cast<long long>(c.waiting_steps));
+        json.field("unsendable_frames", static_cast<long long>(c.unsendable_frames));
+        json.end_object();
+        continue;
+      }
+      const auto& c = valves->counters(a.agent);
+      json.field("state", runtime::gateway_state_name(valves->state(a.agent)));
       json.field("commands_accepted", static_cast<long long>(c.accepted));
       json.field("commands_rejected", static_cast<long long>(c.rejected_total()));
       json.field("fresh_steps", static_cast<long long>(c.fresh_steps));
@@ -142,6 +259,7 @@ int run(const service::DaemonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return service::daemon_main(argc, argv, kProgram, kUsage,
-                              {"--set", "--agent", "--stats", "--seconds", "--epoch"}, run);
+  return service::daemon_main(
+      argc, argv, kProgram, kUsage,
+      {"--set", "--agent", "--gateway", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
 }

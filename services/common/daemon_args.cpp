@@ -53,6 +53,16 @@ DaemonArgs parse(int argc, char** argv, const std::vector<std::string>& allowed)
       if (std::find(a.agents.begin(), a.agents.end(), name) != a.agents.end())
         throw UsageError{"--agent " + name + " given twice"};
       a.agents.push_back(name);
+    } else if (arg == "--await-peers") {
+      a.await_peers = true;
+    } else if (arg == "--node") {
+      if (a.node) throw UsageError{"--node given twice"};
+      a.node = w.value();
+    } else if (arg == "--gateway") {
+      if (a.gateway) throw UsageError{"--gateway given twice"};
+      a.gateway = w.value();
+    } else if (arg == "--out") {
+      a.out = w.value();
     } else if (arg == "--stats") {
       a.stats = w.value();
     } else if (arg == "--seconds") {

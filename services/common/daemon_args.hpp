@@ -13,11 +13,17 @@ struct DaemonArgs {
   std::string config;                  ///< --config FILE (required)
   std::vector<std::string> overrides;  ///< --set key=value, in order
   std::vector<std::string> agents;     ///< --agent NAME, repeatable
+  std::optional<std::string> node;     ///< --node NAME: the cloud a cloud-node daemon hosts
+  std::optional<std::string> gateway;  ///< --gateway NAME: devices.actuator_gateways entry
+  std::optional<std::string> out;      ///< --out DIR: where the recorder writes
   std::optional<std::string> stats;    ///< --stats FILE: counters as JSON at exit
   std::optional<double> seconds;       ///< --seconds S: stop after S wall seconds
   /// --epoch E: step 0 starts at E [s since 1970, UTC, CLOCK_REALTIME], shared
   /// by every process of a run (the launcher sets it); default: at start.
   std::optional<double> epoch;
+  /// --await-peers: in realtime too, wait until every peer of the run has
+  /// matched before step 0 (lockstep always does).
+  bool await_peers = false;
   bool help = false;
 };
 

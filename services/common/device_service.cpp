@@ -1,5 +1,11 @@
 #include "device_service.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -50,7 +56,14 @@ StepClock::StepClock(double period_s, double offset_fraction, std::optional<doub
   }
 }
 
-bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {
+runtime::Step StepClock::first_step() const {
+  const auto now = Clock::now();
+  if (now <= epoch_) return 0;
+  // The next step still to come: one that is already due is missed.
+  return (now - epoch_) / period_ + 1;
+}
+
+bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::duration)>& wait) {
   const auto due = epoch_ + period_ * k;
   for (;;) {
     if (stop_requested()) {
@@ -63,13 +76,41 @@ bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {
       return false;
     }
     if (now >= due) {
-      link.pump(std::chrono::nanoseconds::zero());  // what is queued, even when behind
+      wait(Clock::duration::zero());  // what is queued, even when behind
+      if (Clock::now() > due + period_ / 2) ++misses_;
       return true;
     }
     // Bounded slices, so a signal or the end is noticed within 50 ms.
-    auto wait = std::min<Clock::duration>(due - now, std::chrono::milliseconds(50));
-    if (end_) wait = std::min<Clock::duration>(wait, *end_ - now);
-    link.pump(wait);
+    auto slice = std::min<Clock::duration>(due - now, std::chrono::milliseconds(50));
+    if (end_) slice = std::min<Clock::duration>(slice, *end_ - now);
+    wait(slice);
+  }
+}
+
+bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {
+  return wait_for_step(k, [&](Clock::duration d) { link.pump(d); });
+}
+
+bool StepClock::wait_for_step(runtime::Step k, runtime::QueuedBus& bus) {
+  return wait_for_step(k, [&](Clock::duration d) {
+    if (d > Clock::duration::zero()) bus.wait_for_arrival(d);
+    bus.drain();
+  });
+}
+
+int max_resends(const config::Scenario& scenario) {
+  return static_cast<int>(std::min(1e6, std::ceil(60.0 / scenario.devices.resend_timeout)));
+}
+
+void settle_link(devices::FrameLink& link, bool lockstep) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  link.pump(std::chrono::nanoseconds::zero());
+  while (lockstep && link.outstanding() > 0 && std::chrono::steady_clock::now() < end) {
+    link.pump(std::chrono::milliseconds(5));
+  }
+  if (lockstep && link.outstanding() > 0) {
+    spdlog::warn("link {}: {} frame(s) still unacknowledged 5 s after the last step",
+                 devices::to_string(link.local_endpoint()), link.outstanding());
   }
 }
 
@@ -99,29 +140,44 @@ void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link)
   json.field("accepted", static_cast<long long>(r.accepted()));
 }
 
-void write_stats(const std::optional<std::string>& path, const char* program, long steps,
-                 const std::string& stopped_by, const devices::FrameLink& link,
-                 const std::function<void(runtime::JsonWriter&)>& extra) {
-  if (!path) return;
+void write_json_stats(const std::string& path, const char* program, long steps,
+                      const std::string& stopped_by,
+                      const std::function<void(runtime::JsonWriter&)>& extra) {
   std::ostringstream body;
   runtime::JsonWriter json(body);
   json.begin_object();
   json.field("program", program);
   json.field("steps", steps);
   json.field("stopped_by", stopped_by);
-  write_link_stats(json, link);
+  // CPU time of the whole process [s], user + system (the scale benchmark's
+  // CPU per process).
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  json.field("cpu_s",
+             static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec));
   extra(json);
   json.end_object();
   body << '\n';
-  const std::string tmp = *path + ".tmp";
+  const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error("cannot write the stats file " + tmp);
     out << body.str();
     if (!out.flush()) throw std::runtime_error("cannot write the stats file " + tmp);
   }
-  if (std::rename(tmp.c_str(), path->c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + *path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+void write_stats(const std::optional<std::string>& path, const char* program, long steps,
+                 const std::string& stopped_by, const devices::FrameLink& link,
+                 const std::function<void(runtime::JsonWriter&)>& extra) {
+  if (!path) return;
+  write_json_stats(*path, program, steps, stopped_by, [&](runtime::JsonWriter& json) {
+    write_link_stats(json, link);
+    extra(json);
+  });
 }
 
 devices::Ipv4Endpoint endpoint(const config::UdpEndpoint& e) {

@@ -26,6 +26,7 @@
 #include "smcpc/devices/frame_link.hpp"
 #include "smcpc/runtime/bus.hpp"
 #include "smcpc/runtime/json_writer.hpp"
+#include "smcpc/runtime/queued_bus.hpp"
 
 namespace smcpc::service {
 
@@ -42,9 +43,20 @@ class StepClock {
   StepClock(double period_s, double offset_fraction, std::optional<double> epoch_s,
             std::optional<double> run_for_s);
 
+  /// The step a process joining now starts from: 0 before the epoch, else
+  /// the next one due (a process restarted in the middle of a run does not
+  /// replay the steps it missed).
+  runtime::Step first_step() const;
   /// Pumps the link (bounded waits) until step k is due. False when the run
   /// must end instead: a stop signal, or the --seconds bound.
   bool wait_for_step(runtime::Step k, devices::FrameLink& link);
+  /// The same, draining the bus while it waits (a daemon without a link).
+  bool wait_for_step(runtime::Step k, runtime::QueuedBus& bus);
+  /// The same over any input: `wait(d)` waits for input at most d (0: takes
+  /// what is queued).
+  bool wait_for_step(runtime::Step k, const std::function<void(Clock::duration)>& wait);
+  /// Steps that began more than T/2 after they were due.
+  long deadline_misses() const { return misses_; }
   /// Why the last wait_for_step() returned false ("signal 15", "--seconds").
   const std::string& stop_reason() const { return reason_; }
 
@@ -53,11 +65,29 @@ class StepClock {
   Clock::time_point epoch_;
   std::optional<Clock::time_point> end_;
   std::string reason_;
+  long misses_ = 0;
 };
+
+/// How often a lockstep link resends an unacknowledged frame before it
+/// calls it lost: for a whole minute of resend_timeout periods, since in
+/// lockstep a lost frame stops the run (the receiver's wait says so).
+int max_resends(const config::Scenario& scenario);
+
+/// Before a process leaves: in lockstep, pumps the link until every frame it
+/// sent is acknowledged (at most 5 s; a warning names what is left), so that
+/// the last step reaches its receiver; in realtime takes what is queued.
+void settle_link(devices::FrameLink& link, bool lockstep);
 
 /// Writes the link's counters as the "udp", "drops", "drops_total" and
 /// "accepted" fields of the --stats object being written.
 void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link);
+
+/// A --stats report: one JSON object with "program", "steps", "stopped_by"
+/// and what `extra` adds, written through a temporary file and a rename so
+/// a reader never sees half of it.
+void write_json_stats(const std::string& path, const char* program, long steps,
+                      const std::string& stopped_by,
+                      const std::function<void(runtime::JsonWriter&)>& extra);
 
 /// The --stats report, when asked for: one JSON object with "program",
 /// "steps", "stopped_by", the link's counters (write_link_stats) and what

@@ -1,19 +1,30 @@
-// smcpc-plant: the air-bearing table. Every ABS of the scenario as rigid-body
-// physics with valves as pulses (runtime::TablePlantCore), driven by the
-// valve frames the actuator gateways send over UDP (the USR-C322 boards'
-// address, devices.plant), filmed by the VICON model whose pose frames go to
-// the sensor gateway (devices.sensor_gateway). The true state is published
-// on the truth topic for the recorder, never to a controller.
+// smcpc-plant: the plant of the scenario and its devices' far ends, driven
+// over UDP by the actuator gateways (the boards' address, devices.plant),
+// measured by the motion-capture stand-in whose pose frames go to the
+// sensor gateway (devices.sensor_gateway). The true state is published on
+// the truth topic for the recorder, never to a controller.
+//   plant.model table     the air-bearing table: rigid-body physics with
+//                         valves as pulses (runtime::TablePlantCore), valve
+//                         frames in, the VICON model's frames out;
+//   plant.model discrete  the exact discrete model (runtime::DiscretePlantCore):
+//                         wrench frames in (the ideal actuator), one exact
+//                         pose frame per agent per step out.
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "lockstep_wait.hpp"
+#include "run_member.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
+#include "smcpc/runtime/discrete_plant_core.hpp"
 #include "smcpc/runtime/table_plant_core.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -21,47 +32,112 @@ using namespace smcpc;
 
 constexpr const char* kProgram = "smcpc-plant";
 constexpr const char* kUsage =
-    "usage: smcpc-plant --config FILE [--set key=value]... [--stats FILE] [--seconds S] [--epoch "
-    "E]\n\n"
-    "Simulates the air-bearing table of the scenario (plant.*): takes valve frames on\n"
-    "devices.plant (UDP), sends pose frames to devices.sensor_gateway at the capture\n"
-    "rate (plant.vicon.rate), publishes the truth topic over transport.vendor.\n"
-    "Realtime: one period T per step from its start, until timing.duration, --seconds\n"
-    "or SIGINT/SIGTERM. --stats FILE: the UDP and drop counters as JSON at exit.\n"
-    "--epoch E: step 0 at wall-clock E [s since 1970], shared by every process of a run.\n\n"
+    "usage: smcpc-plant --config FILE [--set key=value]... [--stats FILE] [--seconds S]\n"
+    "                   [--epoch E] [--await-peers]\n\n"
+    "Simulates the plant of the scenario (plant.*): takes valve frames (plant.model\n"
+    "table) or wrench frames (discrete) on devices.plant (UDP), sends pose frames to\n"
+    "devices.sensor_gateway (table: at plant.vicon.rate), publishes the truth topic over\n"
+    "transport.vendor. lockstep: waits for every peer of the run, then advances step k\n"
+    "once every agent's frame for it is in. realtime: one period T per step from --epoch\n"
+    "E [s since 1970] (shared by every process of a run; default: its start), until\n"
+    "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
+    "first. --stats FILE: the UDP and drop counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
-int run(const service::DaemonArgs& args) {
-  const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
-  if (!scenario) return 2;
-  if (scenario->plant.model != config::PlantModel::table) {
-    throw std::invalid_argument(
-        "the table process simulates valves as pulses: set plant.model to table in " +
-        scenario->source + " (or --set plant.model=table); 'discrete' is the exact model that " +
-        "`smcpc simulate` runs in process (config/devices-example.yaml is a table scenario)");
+// Lockstep: the newest step of which each agent's frame is in.
+struct Arrivals {
+  std::vector<runtime::Step> newest;
+  bool all_at(runtime::Step k) const {
+    return std::all_of(newest.begin(), newest.end(), [&](runtime::Step n) { return n >= k; });
   }
-  auto bus = service::device_bus(*scenario, kProgram);
-  // In realtime every frame of the capture clock is sent, the in-between
-  // ones too (the relay's 100 Hz feed); the sensor gateway picks the one at
-  // each step boundary.
-  runtime::TablePlantOptions plant_options;
-  plant_options.capture_between_steps = true;
-  runtime::TablePlantCore plant(*scenario, *bus, plant_options);
+  std::string missing(runtime::Step k, const char* what) const {
+    std::string out;
+    for (std::size_t a = 0; a < newest.size(); ++a) {
+      if (newest[a] < k) {
+        out += fmt::format("{}{} frame of agent {} step {} (from its actuator gateway, UDP)",
+                           out.empty() ? "" : "; ", what, a, k);
+      }
+    }
+    return out;
+  }
+};
+
+// What differs between the two plants.
+struct Table {
+  using Core = runtime::TablePlantCore;
+  using Input = devices::ValveFrame;
+  static constexpr devices::FrameType kTakes = devices::FrameType::valve;
+  static constexpr const char* kInput = "valve";
+  static constexpr const char* kVerdicts[] = {
+      "applied", "unknown_agent", "wrong_valve_count", "period_mismatch", "late", "too_early"};
+  static constexpr int kApplied = static_cast<int>(runtime::ValveFrameVerdict::applied);
+  static constexpr int kLate = static_cast<int>(runtime::ValveFrameVerdict::late);
+  static runtime::TablePlantOptions options(bool lockstep) {
+    // In realtime every frame of the capture clock is sent, the in-between
+    // ones too (the relay's 100 Hz feed); the sensor gateway picks the one
+    // at each step boundary. Lockstep uses only the boundary frames, as
+    // `smcpc simulate` does.
+    runtime::TablePlantOptions o;
+    o.capture_between_steps = !lockstep;
+    return o;
+  }
+  static std::span<const devices::PoseFrame> advance(Core& c, runtime::Step k) {
+    return c.advance(k);
+  }
+  static int frames_per_step(const Core& c) { return c.frames_per_step(); }
+};
+
+struct Discrete {
+  using Core = runtime::DiscretePlantCore;
+  using Input = devices::WrenchFrame;
+  static constexpr devices::FrameType kTakes = devices::FrameType::wrench;
+  static constexpr const char* kInput = "wrench";
+  static constexpr const char* kVerdicts[] = {"applied", "unknown_agent", "late", "too_early"};
+  static constexpr int kApplied = static_cast<int>(runtime::WrenchVerdict::applied);
+  static constexpr int kLate = static_cast<int>(runtime::WrenchVerdict::late);
+  static runtime::DiscretePlantOptions options(bool) { return {}; }
+  static std::span<const devices::PoseFrame> advance(Core& c, runtime::Step k) {
+    c.advance(k);
+    return {};
+  }
+  static int frames_per_step(const Core&) { return 1; }
+};
+
+template <typename Model>
+int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
+  const config::Scenario* scenario = &sc;
+  const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
+  // The socket before the participant: once a peer sees this process
+  // matched, the frames it sends here are buffered, not lost.
+  auto socket =
+      devices::UdpSocket::bind(scenario->devices.plant.host, scenario->devices.plant.port);
+  service::RunMember member(*scenario, runtime::ProcessKind::plant, "plant", kProgram);
+  typename Model::Core plant(*scenario, member.bus(), Model::options(lockstep));
   std::vector<std::uint16_t> agents;
   for (std::size_t i = 0; i < scenario->agents.size(); ++i)
     agents.push_back(static_cast<std::uint16_t>(i));
   devices::FrameLinkOptions link_options;
   link_options.name = "plant.link";
   link_options.agents = agents;
-  link_options.takes = {devices::FrameType::valve};
-  link_options.reliable = false;  // realtime: a lost frame is simply missing
-  long verdicts[runtime::kValveFrameVerdicts] = {};
-  devices::FrameLink link(
-      devices::UdpSocket::bind(scenario->devices.plant.host, scenario->devices.plant.port),
-      link_options, [&](const devices::Frame& frame, const devices::Ipv4Endpoint&) {
-        if (const auto* valve = std::get_if<devices::ValveFrame>(&frame))
-          ++verdicts[static_cast<int>(plant.apply(*valve))];
-      });
+  link_options.takes = {Model::kTakes};
+  link_options.reliable = lockstep;  // realtime: a lost frame is simply missing
+  link_options.max_resends = service::max_resends(*scenario);
+  link_options.resend_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(scenario->devices.resend_timeout));
+  constexpr std::size_t kVerdicts = std::size(Model::kVerdicts);
+  long verdicts[kVerdicts] = {};
+  Arrivals arrivals{std::vector<runtime::Step>(agents.size(), -1)};
+  devices::FrameLink link(std::move(socket), link_options,
+                          [&](const devices::Frame& frame, const devices::Ipv4Endpoint&) {
+                            if (const auto* input = std::get_if<typename Model::Input>(&frame)) {
+                              const int verdict = static_cast<int>(plant.apply(*input));
+                              ++verdicts[verdict];
+                              if (verdict == Model::kApplied) {
+                                auto& n = arrivals.newest.at(input->header.agent);
+                                n = std::max(n, input->header.step);
+                              }
+                            }
+                          });
   const auto sensor = service::endpoint(scenario->devices.sensor_gateway);
   for (const auto& a : scenario->agents) {
     if (a.board && (a.board->host != scenario->devices.plant.host ||
@@ -74,47 +150,69 @@ int run(const service::DaemonArgs& args) {
   }
   spdlog::info("plant: {} ABS, listening on {}, pose frames to {} ({} per step)", plant.agents(),
                devices::to_string(link.local_endpoint()), devices::to_string(sensor),
-               plant.frames_per_step());
+               Model::frames_per_step(plant));
+  if ((lockstep || args.await_peers) &&
+      !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
+    return 0;
 
   service::StepClock clock(scenario->timing.sample_time, 0.0, args.epoch, args.seconds);
   const long steps = scenario->timing.steps();
   long advanced = 0;
   std::string reason = "the scenario ended";
   for (runtime::Step k = 0; k <= steps; ++k) {
-    if (!clock.wait_for_step(k, link)) {
-      reason = clock.stop_reason();
+    const bool go = lockstep ? k == 0 || service::await_until(
+                                             member.self().id, k, scenario->launch.wait_report,
+                                             [&] { return arrivals.all_at(k - 1); },
+                                             [&] { link.pump(std::chrono::milliseconds(20)); },
+                                             [&] { return arrivals.missing(k - 1, Model::kInput); })
+                             : clock.wait_for_step(k, link);
+    if (!go) {
+      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
       break;
     }
     if (k > 0) {
-      for (const auto& f : plant.advance(k - 1)) link.send(f, sensor);
+      for (const auto& f : Model::advance(plant, k - 1)) link.send(f, sensor);
       ++advanced;
     }
     if (k == steps) break;
     for (const auto& f : plant.capture(k)) link.send(f, sensor);
+    member.set_deadline_misses(clock.deadline_misses());
+    member.report(k - 1, runtime::StatusSample::State::running);
   }
-  link.pump(std::chrono::milliseconds(0));
+  service::settle_link(link, lockstep);
+  member.report(advanced - 1, runtime::StatusSample::State::stopping, true);
+  member.flush();
   link.receiver().log_pending();
-  spdlog::info("plant: stopped after {} steps ({}): {} valve frames applied, {} late, {} dropped",
-               advanced, reason, verdicts[0],
-               verdicts[static_cast<int>(runtime::ValveFrameVerdict::late)],
+  spdlog::info("plant: stopped after {} steps ({}): {} {} frames applied, {} late, {} dropped",
+               advanced, reason, verdicts[Model::kApplied], Model::kInput, verdicts[Model::kLate],
                link.receiver().total());
-  service::write_stats(args.stats, kProgram, advanced, reason, link,
-                       [&](runtime::JsonWriter& json) {
-                         json.key("valve_frames").begin_object();
-                         json.field("applied", verdicts[0]);
-                         json.field("unknown_agent", verdicts[1]);
-                         json.field("wrong_valve_count", verdicts[2]);
-                         json.field("period_mismatch", verdicts[3]);
-                         json.field("late", verdicts[4]);
-                         json.field("too_early", verdicts[5]);
-                         json.end_object();
-                       });
+  service::write_stats(
+      args.stats, kProgram, advanced, reason, link, [&](runtime::JsonWriter& json) {
+        json.field("deadline_misses", clock.deadline_misses());
+        // Periods without a valve frame: that ABS's valves
+        // stayed closed (a gateway down, frames lost).
+        json.key("missing_steps").begin_object();
+        for (std::size_t a = 0; a < plant.agents(); ++a) {
+          json.field(scenario->agents[a].name, static_cast<long>(plant.counters(a).missing_steps));
+        }
+        json.end_object();
+        json.key(std::string(Model::kInput) + "_frames").begin_object();
+        for (std::size_t v = 0; v < kVerdicts; ++v) json.field(Model::kVerdicts[v], verdicts[v]);
+        json.end_object();
+      });
   return 0;
+}
+
+int run(const service::DaemonArgs& args) {
+  const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
+  if (!scenario) return 2;
+  return scenario->plant.model == config::PlantModel::table ? serve<Table>(args, *scenario)
+                                                            : serve<Discrete>(args, *scenario);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   return service::daemon_main(argc, argv, kProgram, kUsage,
-                              {"--set", "--stats", "--seconds", "--epoch"}, run);
+                              {"--set", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
 }

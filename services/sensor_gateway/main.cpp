@@ -6,12 +6,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "lockstep_wait.hpp"
+#include "run_member.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/device_config.hpp"
 #include "smcpc/runtime/sensor_gateway_core.hpp"
+#include "stop_signal.hpp"
 
 namespace {
 
@@ -19,49 +24,90 @@ using namespace smcpc;
 
 constexpr const char* kProgram = "smcpc-sensor-gateway";
 constexpr const char* kUsage =
-    "usage: smcpc-sensor-gateway --config FILE [--set key=value]... [--stats FILE] [--seconds "
-    "S]\n\n"
+    "usage: smcpc-sensor-gateway --config FILE [--set key=value]... [--stats FILE]\n"
+    "                            [--seconds S] [--epoch E] [--await-peers]\n\n"
     "Takes pose frames on devices.sensor_gateway (UDP) and publishes one pose sample per\n"
     "agent per step over transport.vendor, stamped with the step it was captured at.\n"
-    "Realtime: step k is published at kT + T/2 from its start, until timing.duration,\n"
-    "--seconds or SIGINT/SIGTERM. --stats FILE: counters as JSON at exit.\n"
-    "--epoch E: step 0 at wall-clock E [s since 1970], shared by every process of a run.\n\n"
+    "lockstep: waits for every peer of the run, then publishes step k once every agent's\n"
+    "frame of step k is in. realtime: step k at --epoch E + kT + T/2 (E: wall-clock s\n"
+    "since 1970, shared by every process of a run; default: its start), until\n"
+    "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
+    "first. --stats FILE: counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
 int run(const service::DaemonArgs& args) {
   const auto scenario = service::load_or_report(args.config, args.overrides, kProgram);
   if (!scenario) return 2;
-  auto bus = service::device_bus(*scenario, kProgram);
+  const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
+  // The socket before the participant: once a peer sees this process
+  // matched, the frames it sends here are buffered, not lost.
+  auto socket = devices::UdpSocket::bind(scenario->devices.sensor_gateway.host,
+                                         scenario->devices.sensor_gateway.port);
+  service::RunMember member(*scenario, runtime::ProcessKind::sensor_gateway, "sensor-gateway",
+                            kProgram);
   const auto agents = runtime::sensor_agents(*scenario);
-  runtime::SensorGatewayCore gateway(agents, runtime::sensor_options(*scenario), *bus);
+  runtime::SensorGatewayCore gateway(agents, runtime::sensor_options(*scenario), member.bus());
   devices::FrameLinkOptions link_options;
   link_options.name = "sensor_gateway.link";
   for (const auto& a : agents) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
   link_options.takes = {devices::FrameType::pose};
-  link_options.reliable = false;
-  devices::FrameLink link(devices::UdpSocket::bind(scenario->devices.sensor_gateway.host,
-                                                   scenario->devices.sensor_gateway.port),
-                          link_options,
+  link_options.reliable = lockstep;  // lockstep: acked, so that a lost frame is resent
+  link_options.max_resends = service::max_resends(*scenario);
+  link_options.resend_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(scenario->devices.resend_timeout));
+  // Lockstep: the newest step of which each agent's boundary frame is in.
+  std::vector<runtime::Step> newest(scenario->agents.size(), -1);
+  devices::FrameLink link(std::move(socket), link_options,
                           [&](const devices::Frame& frame, const devices::Ipv4Endpoint&) {
-                            if (const auto* pose = std::get_if<devices::PoseFrame>(&frame))
+                            if (const auto* pose = std::get_if<devices::PoseFrame>(&frame)) {
                               gateway.on_frame(*pose);
+                              auto& n = newest.at(pose->header.agent);
+                              n = std::max(n, pose->header.step);
+                            }
                           });
   spdlog::info("sensor_gateway: {} agents, listening on {}", agents.size(),
                devices::to_string(link.local_endpoint()));
+  if ((lockstep || args.await_peers) &&
+      !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
+    return 0;
 
   service::StepClock clock(scenario->timing.sample_time, 0.5, args.epoch, args.seconds);
   const long steps = scenario->timing.steps();
   long published = 0, ran = 0;
   std::string reason = "the scenario ended";
-  for (runtime::Step k = 0; k < steps; ++k) {
-    if (!clock.wait_for_step(k, link)) {
-      reason = clock.stop_reason();
+  const runtime::Step first = lockstep ? 0 : clock.first_step();
+  for (runtime::Step k = first; k < steps; ++k) {
+    const bool go = lockstep ? service::await_until(
+                                   member.self().id, k, scenario->launch.wait_report,
+                                   [&] {
+                                     return std::all_of(newest.begin(), newest.end(),
+                                                        [&](runtime::Step n) { return n >= k; });
+                                   },
+                                   [&] { link.pump(std::chrono::milliseconds(20)); },
+                                   [&] {
+                                     std::string out;
+                                     for (std::size_t a = 0; a < newest.size(); ++a) {
+                                       if (newest[a] < k) {
+                                         out += fmt::format(
+                                             "{}pose frame of agent {} step {} (from plant, UDP)",
+                                             out.empty() ? "" : "; ", a, k);
+                                       }
+                                     }
+                                     return out;
+                                   })
+                             : clock.wait_for_step(k, link);
+    if (!go) {
+      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
       break;
     }
     link.pump(std::chrono::milliseconds(0));
     published += static_cast<long>(gateway.publish(k));
     ++ran;
+    member.set_deadline_misses(clock.deadline_misses());
+    member.report(k, runtime::StatusSample::State::running);
   }
+  member.report(ran - 1, runtime::StatusSample::State::stopping, true);
+  member.flush();
   link.receiver().log_pending();
   long missing = 0;
   for (const auto& a : agents) missing += static_cast<long>(gateway.counters(a.agent).missing);
@@ -70,6 +116,7 @@ int run(const service::DaemonArgs& args) {
       "datagrams dropped",
       ran, reason, published, missing, link.receiver().total());
   service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
+    json.field("deadline_misses", clock.deadline_misses());
     json.field("published", published);
     json.field("missing", missing);
     json.key("pose_frames").begin_object();
@@ -87,5 +134,5 @@ int run(const service::DaemonArgs& args) {
 
 int main(int argc, char** argv) {
   return service::daemon_main(argc, argv, kProgram, kUsage,
-                              {"--set", "--stats", "--seconds", "--epoch"}, run);
+                              {"--set", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
 }

@@ -2,8 +2,9 @@
 add_executable(smcpc
   cli_args.cpp
   explain.cpp
+  launch.cpp
   load_scenario.cpp
   main.cpp
   simulate.cpp)
-target_link_libraries(smcpc PRIVATE smcpc_service smcpc_runtime smcpc_transport_inprocess smcpc_config
+target_link_libraries(smcpc PRIVATE smcpc_service smcpc_device_service smcpc_supervisor smcpc_transport smcpc_runtime smcpc_transport_inprocess smcpc_config
                                     spdlog::spdlog smcpc_warnings)

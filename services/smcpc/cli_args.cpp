@@ -21,6 +21,10 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
       a.overrides.push_back(w.value());
     } else if (arg == "--out") {
       a.out = w.value();
+    } else if (arg == "--vendor") {
+      a.vendor = w.value();
+    } else if (arg == "--host") {
+      a.host = w.value();
     } else if (arg == "--allow-unstable") {
       a.allow_unstable = true;
     } else if (arg == "--json") {

@@ -13,6 +13,8 @@ struct Args {
   std::string config;                  ///< the scenario file
   std::vector<std::string> overrides;  ///< --set key=value, in order
   std::optional<std::string> out;      ///< --out DIR
+  std::optional<std::string> vendor;   ///< --vendor V (launch)
+  std::optional<std::string> host;     ///< --host H (launch)
   bool allow_unstable = false;         ///< --allow-unstable
   bool json = false;                   ///< --json
   bool matrices = false;               ///< --matrices

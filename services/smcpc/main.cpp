@@ -1,4 +1,4 @@
-// smcpc: the command-line interface (simulate, explain).
+// smcpc: the command-line interface (simulate, launch, explain).
 
 #include <spdlog/spdlog.h>
 
@@ -16,6 +16,10 @@ void usage(std::ostream& out) {
          "  simulate CONFIG --out DIR [--set key=value]... [--allow-unstable]\n"
          "      run the scenario in one process (in-process bus, lockstep) and write\n"
          "      DIR/trajectory.csv and DIR/summary.json\n"
+         "  launch CONFIG [--out DIR] [--vendor V] [--set key=value]... [--host H]\n"
+         "      run the scenario as separate processes over DDS (plant, gateways, one\n"
+         "      cloud-node daemon per cloud, recorder) and write DIR/trajectory.csv,\n"
+         "      DIR/summary.json and DIR/logs/\n"
          "  explain CONFIG [--set key=value]... [--json] [--matrices]\n"
          "      show the resolved delays, gains, observer and the stability verdict\n\n"
          "exit codes: 0 success, 1 run failed or refused, 2 usage or configuration error\n";
@@ -32,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     if (std::strcmp(argv[1], "simulate") == 0) return smcpc::cli::run_simulate(argc, argv);
     if (std::strcmp(argv[1], "explain") == 0) return smcpc::cli::run_explain(argc, argv);
+    if (std::strcmp(argv[1], "launch") == 0) return smcpc::cli::run_launch(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "smcpc: error: " << e.what() << '\n';
     return 1;

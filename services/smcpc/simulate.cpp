@@ -10,6 +10,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "load_scenario.hpp"
+#include "run_outputs.hpp"
 #include "smcpc/control/network_loop.hpp"
 #include "smcpc/runtime/lockstep_simulation.hpp"
 #include "smcpc/runtime/metrics.hpp"
@@ -23,6 +24,38 @@ constexpr const char* kUsage =
 
 }  // namespace
 
+bool stable_or_allowed(const config::Scenario& scenario, bool allow_unstable, const char* command,
+                       spdlog::logger& log) {
+  // The verdict is an eigenvalue problem of the whole network's state
+  // (cubic in it); beyond this many agents it would take longer than the run.
+  constexpr std::size_t kMaxCheckedAgents = 40;
+  if (scenario.agents.size() > kMaxCheckedAgents) {
+    log.warn(
+        "stability not checked: {} agents (the check is made up to {}; 'smcpc explain' makes it "
+        "for any size)",
+        scenario.agents.size(), kMaxCheckedAgents);
+    return true;
+  }
+  const auto plans = runtime::plan_agents(scenario);
+  const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
+  const char* axes[] = {"x", "y", "phi"};
+  for (size_t a = 0; a < 3; ++a) {
+    log.info("stability axis='{}' spectral_radius_inside_band={:.6f} outside_band={:.6f}", axes[a],
+             spectrum.inside_band[a], spectrum.outside_band[a]);
+  }
+  if (spectrum.stable()) return true;
+  if (!allow_unstable) {
+    std::cerr << "smcpc " << command
+              << ": refusing an unstable configuration: the closed loop's "
+                 "spectral radius is >= 1 on some axis (see the lines above, or run "
+                 "'smcpc explain "
+              << scenario.source << "'); pass --allow-unstable to run it anyway\n";
+    return false;
+  }
+  log.warn("running an unstable configuration (--allow-unstable)");
+  return true;
+}
+
 int run_simulate(int argc, char** argv) {
   const Parsed parsed = parse_subcommand(argc, argv, "simulate", kUsage,
                                          {"--set", "--out", "--allow-unstable"}, true);
@@ -32,23 +65,7 @@ int run_simulate(int argc, char** argv) {
   if (!scenario) return 2;
   auto log = spdlog::default_logger()->clone("simulate");
 
-  const auto plans = runtime::plan_agents(*scenario);
-  const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
-  const char* axes[] = {"x", "y", "phi"};
-  for (size_t a = 0; a < 3; ++a) {
-    log->info("stability axis='{}' spectral_radius_inside_band={:.6f} outside_band={:.6f}", axes[a],
-              spectrum.inside_band[a], spectrum.outside_band[a]);
-  }
-  if (!spectrum.stable()) {
-    if (!args.allow_unstable) {
-      std::cerr << "smcpc simulate: refusing an unstable configuration: the closed loop's "
-                   "spectral radius is >= 1 on some axis (see the lines above, or run "
-                   "'smcpc explain "
-                << args.config << "'); pass --allow-unstable to run it anyway\n";
-      return 1;
-    }
-    log->warn("running an unstable configuration (--allow-unstable)");
-  }
+  if (!stable_or_allowed(*scenario, args.allow_unstable, "simulate", *log)) return 1;
 
   const std::filesystem::path out_dir = *args.out;
   std::error_code ec;
@@ -78,18 +95,11 @@ int run_simulate(int argc, char** argv) {
     }
   }
 
-  {
-    std::ofstream csv(out_dir / "trajectory.csv");
-    runtime::write_trajectory_csv(tr, csv);
-    std::ofstream json(out_dir / "summary.json");
-    const auto summary = runtime::summarize(scenario->name, tr);
-    runtime::write_summary_json(summary, json);
-    runtime::print_summary_table(summary, std::cout);
-    if (!csv || !json) {
-      std::cerr << "smcpc simulate: could not write the results into '" << out_dir.string()
-                << "'\n";
-      return 1;
-    }
+  try {
+    service::write_run_outputs(out_dir, scenario->name, tr, &std::cout);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "smcpc simulate: " << e.what() << '\n';
+    return 1;
   }
   log->info("wrote '{}' and '{}'", (out_dir / "trajectory.csv").string(),
             (out_dir / "summary.json").string());

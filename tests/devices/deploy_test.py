@@ -16,8 +16,8 @@ import sys
 def main():
     bin_dir, deploy = sys.argv[1], sys.argv[2]
     units = sorted(glob.glob(os.path.join(deploy, "systemd", "*.service")))
-    if len(units) < 3:
-        print("FAIL: expected the three device units, found %r" % units)
+    if len(units) < 5:
+        print("FAIL: expected the device, cloud-node and recorder units, found %r" % units)
         sys.exit(1)
     failures = 0
     for unit in units:
@@ -39,13 +39,22 @@ def main():
                 failures += 1
         print("%s: %s, options %s" % (os.path.basename(unit), os.path.basename(exe),
                                       " ".join(w for w in words[1:] if w.startswith("--"))))
-    env = open(os.path.join(deploy, "hosts", "table-host.env")).read()
-    usage = subprocess.run([os.path.join(bin_dir, "smcpc-plant"), "--help"],
-                           stdout=subprocess.PIPE, timeout=30).stdout.decode()
-    for flag in re.findall(r"^SMCPC_ARGS=.*$", env, re.M)[0].split("=", 1)[1].split():
-        if flag.startswith("--") and flag not in usage:
-            print("FAIL: table-host.env passes %s, which smcpc-plant does not take" % flag)
-            failures += 1
+    # Every host's SMCPC_ARGS go to each of its units: each executable must take them.
+    programs = sorted({os.path.basename(l.split()[0][len("ExecStart="):])
+                       for u in units for l in open(u) if l.startswith("ExecStart=")})
+    for env_file in sorted(glob.glob(os.path.join(deploy, "hosts", "*.env"))):
+        env = open(env_file).read()
+        flags = [w for w in re.findall(r"^SMCPC_ARGS=.*$", env, re.M)[0].split("=", 1)[1].split()
+                 if w.startswith("--")]
+        for prog in programs:
+            usage = subprocess.run([os.path.join(bin_dir, prog), "--help"],
+                                   stdout=subprocess.PIPE, timeout=30).stdout.decode()
+            for flag in flags:
+                if not re.search(re.escape(flag) + r"\b", usage):
+                    print("FAIL: %s passes %s, which %s does not take" %
+                          (os.path.basename(env_file), flag, prog))
+                    failures += 1
+        print("%s: %s taken by %s" % (os.path.basename(env_file), " ".join(flags), ", ".join(programs)))
     if failures:
         sys.exit(1)
     print("PASS")

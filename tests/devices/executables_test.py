@@ -57,13 +57,13 @@ def main():
         args = [exe, "--config", inprocess, "--set", "plant.model=table"] + (
             ["--agent", "abs1"] if "actuator" in prog else [])
         rc, out, err = run(args)
-        expect(rc == 1 and "set transport.vendor to fastdds or cyclonedds" in err,
+        expect(rc == 1 and "set transport.vendor" in err and "to fastdds or cyclonedds" in err,
                prog + ": refuses the in-process vendor (got %r)" % err[-300:])
 
-    rc, out, err = run([os.path.join(bin_dir, "smcpc-plant"), "--config", inprocess,
-                        "--set", "transport.vendor=cyclonedds"])
-    expect(rc == 1 and "set plant.model to table" in err,
-           "the plant refuses plant.model: discrete (got %r)" % err[-300:])
+    rc, out, err = run([os.path.join(bin_dir, "smcpc-actuator-gateway"), "--config", inprocess,
+                        "--set", "transport.vendor=cyclonedds", "--gateway", "gw9"])
+    expect(rc == 1 and "--gateway gw9: no such actuator gateway" in err and "abs1, abs2, abs3" in err,
+           "unknown --gateway names the known gateways (got %r)" % err[-300:])
     rc, out, err = run([os.path.join(bin_dir, "smcpc-plant"), "--config", inprocess,
                         "--seconds", "1e300"])
     expect(rc == 2 and "--seconds needs a number of seconds in" in err,

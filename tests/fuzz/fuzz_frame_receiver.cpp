@@ -1,9 +1,10 @@
 // FrameReceiver on an arbitrary stream of datagrams, against a model of
 // what it must do. Input layout:
 //
-//   byte 0        configuration: bits 0..2 the frame types taken (bit t-1
-//                 for type t; none set means all), bit 3 also serve agent
-//                 0xFFFF (agents 0..3 always)
+//   byte 0        configuration: bits 0..2 the frame types 1..3 taken (bit
+//                 t-1 for type t), bit 4 type 4 (wrench); none of these set
+//                 means all; bit 3 also serve agent 0xFFFF (agents 0..3
+//                 always)
 //   then chunks   [length u8][control u8][length bytes], the last one cut
 //                 short by the end of the input; control bits 0..5 advance
 //                 the clock by that many 100 ms, bit 6 calls log_pending(),
@@ -13,8 +14,8 @@
 // parse_frame rejects and reports the parser's reason for it; otherwise its
 // verdict (apply, duplicate, stale, unknown agent, unexpected type) is the
 // model's; counters only grow, by exactly one per datagram, under the
-// reason reported; ack() holds exactly for new or repeated valve and pose
-// frames.
+// reason reported; ack() holds exactly for new or repeated valve, pose and
+// wrench frames.
 
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
@@ -50,7 +51,7 @@ Snapshot snapshot(const FrameReceiver& rx) {
 // What the receiver must do with a frame that parsed.
 struct Model {
   std::vector<std::uint16_t> agents;
-  std::array<bool, 4> types{};
+  std::array<bool, 5> types{};  // index = FrameType value
   std::map<std::pair<std::uint16_t, FrameType>, std::uint32_t> newest;
 
   std::optional<RejectReason> verdict(const Frame& f) {
@@ -88,8 +89,11 @@ void run(std::span<const std::uint8_t> in) {
   model.agents = {0, 1, 2, 3};
   if (in[0] & 0x08) model.agents.push_back(0xFFFF);
   std::vector<FrameType> types;
-  for (unsigned t = 1; t <= 3; ++t) {
-    if ((in[0] & 0x07) == 0 || (in[0] & (1u << (t - 1))) != 0) {
+  // Bit of type t in the configuration byte (bit 3 is the agent bit).
+  constexpr std::uint8_t kTypeBit[] = {0, 0x01, 0x02, 0x04, 0x10};
+  constexpr std::uint8_t kAllTypes = 0x17;
+  for (unsigned t = 1; t <= 4; ++t) {
+    if ((in[0] & kAllTypes) == 0 || (in[0] & kTypeBit[t]) != 0) {
       types.push_back(static_cast<FrameType>(t));
       model.types[t] = true;
     }

@@ -20,8 +20,9 @@ import zlib
 
 MAGIC = b"SMDV"
 VERSION = 1
-VALVE, POSE, ACK = 1, 2, 3
-SIZE = {VALVE: 108, POSE: 64, ACK: 36}
+VALVE, POSE, ACK, WRENCH = 1, 2, 3, 4
+SIZE = {VALVE: 108, POSE: 64, ACK: 36, WRENCH: 52}
+MAX_WRENCH = 1e6  # [N], [N m]: the largest |fx|, |fy|, |torque| a wrench frame carries
 INT64_MIN = -(2**63)
 DBL_MAX = sys.float_info.max
 DENORM_MIN = 5e-324
@@ -53,6 +54,10 @@ def pose(agent=2, sequence=7, step=99, t=19.8, x=1.25, y=-0.5, phi=3.0, occluded
     return seal(header(POSE, agent, sequence, step) + payload)
 
 
+def wrench(agent=1, sequence=12, step=300, fx=0.25, fy=-0.125, torque=0.0375):
+    return seal(header(WRENCH, agent, sequence, step) + struct.pack("<3d", fx, fy, torque))
+
+
 def ack(agent=3, sequence=5, step=1200, acked_type=VALVE, acked_sequence=41):
     return seal(header(ACK, agent, sequence, step) + struct.pack("<B3xI", acked_type, acked_sequence))
 
@@ -68,7 +73,9 @@ def poke(frame, at, data, sign=True):
 
 
 def stream(config, chunks):
-    """A fuzz_frame_receiver input: config byte, then [length][control][bytes]."""
+    """A fuzz_frame_receiver input: config byte, then [length][control][bytes].
+    Config: bits 0..2 take types 1..3, bit 4 type 4 (none of them: all
+    types), bit 3 also serve agent 0xFFFF."""
     out = bytes([config])
     for control, datagram in chunks:
         assert len(datagram) < 256
@@ -86,6 +93,7 @@ def parse_frame_corpus():
     v = valve()
     p = pose()
     a = ack()
+    w = wrench()
     # Valid frames are named "ok-...".
     return {
         "ok-valve-basic.bin": v,
@@ -98,24 +106,37 @@ def parse_frame_corpus():
                                   y=-DENORM_MIN, phi=-0.0),
         "ok-ack-valve.bin": a,
         "ok-ack-pose.bin": ack(agent=2, sequence=0xFFFFFFFF, step=99, acked_type=POSE, acked_sequence=7),
+        "ok-wrench-basic.bin": w,
+        "ok-wrench-edges.bin": wrench(agent=0xFFFF, sequence=0xFFFFFFFF, step=INT64_MIN, fx=MAX_WRENCH,
+                                   fy=-MAX_WRENCH, torque=-0.0),
+        "ok-wrench-zero.bin": wrench(agent=0, sequence=0, step=0, fx=0.0, fy=0.0, torque=0.0),
+        "ok-ack-wrench.bin": ack(agent=1, sequence=5, step=300, acked_type=WRENCH, acked_sequence=12),
         # Near misses, named after the FrameError they must give (checked by
         # FrameCorpus.SeedsParseAsNamed in tests/devices/protocol).
         "too_short-23-bytes.bin": v[:23],
         "bad_magic-smdw.bin": poke(v, 0, b"SMDW"),
         "bad_version-2.bin": poke(v, 4, b"\x02"),
-        "bad_type-4.bin": poke(v, 5, b"\x04"),
+        "bad_type-5.bin": poke(v, 5, b"\x05"),
+        "bad_type-0.bin": poke(w, 5, b"\x00"),
         "bad_length-pose-truncated.bin": p[:-1],
         "bad_length-ack-extended.bin": resign(a + b"\x00"),
         "bad_length-length-field-35.bin": poke(a, 6, struct.pack("<H", 35)),
+        "bad_length-valve-typed-wrench.bin": poke(v, 5, bytes([WRENCH])),
+        "bad_length-wrench-truncated.bin": w[:-1],
         "bad_checksum-flipped-bit.bin": poke(v, 40, b"\x01", sign=False),
         "bad_reserved-pose-byte-57.bin": poke(p, 57, b"\x01"),
         "bad_reserved-valve-flag-bit-1.bin": poke(v, 32, b"\x02"),
+        "bad_reserved-wrench-header-byte-11.bin": poke(w, 11, b"\x01"),
         "non_finite-nan-period.bin": poke(v, 24, struct.pack("<d", math.nan)),
         "non_finite-inf-phi.bin": poke(p, 48, struct.pack("<d", math.inf)),
+        "non_finite-nan-torque.bin": poke(w, 40, struct.pack("<d", math.nan)),
         "out_of_range-on-time-over-period.bin": poke(v, 40, struct.pack("<d", 0.25)),
         "out_of_range-valve-count-9.bin": poke(v, 33, b"\x09"),
         "out_of_range-occluded-with-pose.bin": poke(p, 56, b"\x01"),
         "out_of_range-ack-of-ack.bin": poke(a, 24, bytes([ACK])),
+        "out_of_range-ack-type-5.bin": poke(a, 24, b"\x05"),
+        "out_of_range-wrench-fx-over-limit.bin": poke(w, 24, struct.pack("<d", math.nextafter(MAX_WRENCH, math.inf))),
+        "out_of_range-wrench-fy-minus-1e300.bin": poke(w, 32, struct.pack("<d", -1e300)),
     }
 
 
@@ -154,6 +175,15 @@ def frame_receiver_corpus():
         ]),
         "stream-acks.bin": stream(
             0x04, [(STEP, ack(agent=3, sequence=s, acked_sequence=s + 100)) for s in (1, 1, 2, 0, 3)]),
+        "stream-wrench.bin": stream(
+            0x10, [(STEP, wrench(agent=a, sequence=s, step=s)) for a, s in
+                   ((0, 0), (1, 0), (0, 1), (0, 1), (0, 0), (1, 1), (4, 0), (0, 0xFFFFFFFF))]
+            + [(STEP, valve(agent=0, sequence=2)), (STEP, ack(agent=0, sequence=1, acked_type=WRENCH)),
+               (RESET, wrench(agent=0, sequence=0))]),
+        "stream-wrench-and-acks.bin": stream(
+            0x1C, [(STEP, wrench(agent=2, sequence=1)), (STEP, ack(agent=2, sequence=1, acked_type=WRENCH)),
+                   (STEP, wrench(agent=2, sequence=1)), (SECOND | LOG, wrench(agent=0xFFFF, sequence=9)),
+                   (STEP, pose(agent=2, sequence=1))]),
     }
 
 
@@ -164,6 +194,7 @@ def corpora():
 def check_sizes():
     # The layout itself, as a guard against editing this file wrongly.
     assert len(valve()) == SIZE[VALVE] and len(pose()) == SIZE[POSE] and len(ack()) == SIZE[ACK]
+    assert len(wrench()) == SIZE[WRENCH]
     assert zlib.crc32(b"123456789") == 0xCBF43926
 
 

@@ -59,7 +59,7 @@ Input read_file(const std::filesystem::path& p) {
 // boundary bytes, boundary doubles, inserts, erases, truncation, and
 // repeats of a range (which makes duplicate datagrams in a stream).
 extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size) {
-  static constexpr std::uint8_t kBytes[] = {0x00, 0x01, 0x02, 0x03, 0x7F, 0x80, 0xFE, 0xFF};
+  static constexpr std::uint8_t kBytes[] = {0x00, 0x01, 0x02, 0x03, 0x04, 0x7F, 0x80, 0xFE, 0xFF};
   static constexpr std::uint64_t kDoubles[] = {
       0x7FF8000000000000u,  // NaN
       0x7FF0000000000000u,  // +inf
@@ -68,6 +68,8 @@ extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size) 
       0x0000000000000001u,  // smallest denormal
       0x4024000000000000u,  // 10.0, the longest valve period
       0x4024000000000001u,  // just above it
+      0x412E848000000000u,  // 1e6, the largest wrench component
+      0xC12E848000000001u,  // just beyond -1e6
   };
   const int rounds = 1 + static_cast<int>(below(3));
   for (int i = 0; i < rounds; ++i) {

@@ -1,5 +1,7 @@
 #include "parse.hpp"
 
+#include "parse_launch.hpp"
+
 #include <climits>
 #include <cmath>
 #include <cstddef>
@@ -12,8 +14,9 @@
 namespace smcpc::config::detail {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {"name",       "timing", "transport", "clouds", "links",
-                                         "controller", "agents", "plant",     "devices"};
+constexpr std::string_view kTopKeys[] = {"name",    "timing",     "transport", "clouds",
+                                         "links",   "controller", "agents",    "plant",
+                                         "devices", "hosts",      "launch"};
 constexpr std::string_view kTimingKeys[] = {"sample_time", "duration", "clock"};
 constexpr std::string_view kClocks[] = {"lockstep", "realtime"};
 constexpr std::string_view kTransportKeys[] = {"vendor", "domain_id", "qos"};
@@ -150,6 +153,7 @@ class Parser {
     if (const Cursor* devices = top->find("devices")) {
       read_devices(*devices, out);
     }
+    read_launch_sections(r_, top->find("hosts"), top->find("launch"), out);
     return out;
   }
 

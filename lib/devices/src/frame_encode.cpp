@@ -60,4 +60,14 @@ std::array<std::uint8_t, kAckFrameSize> encode(const AckFrame& f) noexcept {
   return out;
 }
 
+std::array<std::uint8_t, kWrenchFrameSize> encode(const WrenchFrame& f) noexcept {
+  std::array<std::uint8_t, kWrenchFrameSize> out{};
+  put_header(out, FrameType::wrench, f.header);
+  wire::put_f64(out, wire::wrench::kFx, f.fx);
+  wire::put_f64(out, wire::wrench::kFy, f.fy);
+  wire::put_f64(out, wire::wrench::kTorque, f.torque);
+  seal(out);
+  return out;
+}
+
 }  // namespace smcpc::devices

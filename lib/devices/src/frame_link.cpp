@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace smcpc::devices {
@@ -13,10 +15,11 @@ namespace {
 std::vector<FrameType> receiver_types(const FrameLinkOptions& o) {
   std::vector<FrameType> types;
   for (FrameType t : o.takes) {
-    if (t != FrameType::valve && t != FrameType::pose) {
-      throw std::invalid_argument("FrameLink '" + o.name + "': takes frame type " +
-                                  std::to_string(static_cast<unsigned>(t)) +
-                                  "; only 1 (valve) and 2 (pose) can be taken (acks always are)");
+    if (t != FrameType::valve && t != FrameType::pose && t != FrameType::wrench) {
+      throw std::invalid_argument(
+          "FrameLink '" + o.name + "': takes frame type " +
+          std::to_string(static_cast<unsigned>(t)) +
+          "; only 1 (valve), 2 (pose) and 4 (wrench) can be taken (acks always are)");
     }
     types.push_back(t);
   }
@@ -61,7 +64,8 @@ void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4
                options_.name, h.agent, h.step,
                type == FrameType::valve  ? "valve"
                : type == FrameType::pose ? "pose"
-                                         : "ack",
+               : type == FrameType::ack  ? "ack"
+                                         : "wrench",
                to_string(from), to_string(*sender));
   }
   sender = from;
@@ -83,16 +87,27 @@ bool FrameLink::send(PoseFrame frame, const Ipv4Endpoint& to) {
   return transmit(sender_.prepare(frame, to, Clock::now()), to);
 }
 
+bool FrameLink::send(WrenchFrame frame, const Ipv4Endpoint& to) {
+  return transmit(sender_.prepare(frame, to, Clock::now()), to);
+}
+
 void FrameLink::acknowledge(const Frame& frame, const Ipv4Endpoint& to) {
   const std::uint16_t agent = frame_header(frame).agent;
   const auto it = std::find(options_.agents.begin(), options_.agents.end(), agent);
   if (it == options_.agents.end()) return;  // the receiver filter already dropped it
   std::uint32_t& sequence = ack_sequences_[static_cast<std::size_t>(it - options_.agents.begin())];
-  AckFrame ack = std::holds_alternative<ValveFrame>(frame)
-                     ? make_ack(std::get<ValveFrame>(frame), sequence)
-                     : make_ack(std::get<PoseFrame>(frame), sequence);
+  std::optional<AckFrame> ack = std::visit(
+      [&](const auto& f) -> std::optional<AckFrame> {
+        if constexpr (std::is_same_v<std::decay_t<decltype(f)>, AckFrame>) {
+          return std::nullopt;  // acks are never acked
+        } else {
+          return make_ack(f, sequence);
+        }
+      },
+      frame);
+  if (!ack) return;
   ++sequence;
-  const auto bytes = encode(ack);
+  const auto bytes = encode(*ack);
   if (transmit(bytes, to)) ++acks_sent_;
 }
 

@@ -63,9 +63,19 @@ ParseResult ack(Bytes d, const FrameHeader& h) noexcept {
   AckFrame f;
   f.header = h;
   // Any byte is a valid value of the enum's underlying type; check() then
-  // rejects what is not valve or pose.
+  // rejects what is not valve, pose or wrench.
   f.acked_type = static_cast<FrameType>(d[wire::ack::kAckedType]);
   f.acked_sequence = wire::get<std::uint32_t>(d, wire::ack::kAckedSequence);
+  return finish(f);
+}
+
+// No payload reserved bytes or flags: the header's reserved field is all.
+ParseResult wrench(Bytes d, const FrameHeader& h) noexcept {
+  WrenchFrame f;
+  f.header = h;
+  f.fx = wire::get_f64(d, wire::wrench::kFx);
+  f.fy = wire::get_f64(d, wire::wrench::kFy);
+  f.torque = wire::get_f64(d, wire::wrench::kTorque);
   return finish(f);
 }
 
@@ -100,6 +110,8 @@ ParseResult parse_frame(std::span<const std::uint8_t> d) noexcept {
       return pose(d, h);
     case FrameType::ack:
       return ack(d, h);
+    case FrameType::wrench:
+      return wrench(d, h);
   }
   return FrameError::bad_type;  // unreachable: frame_size() named the type
 }

@@ -65,7 +65,8 @@ FrameReceiver::FrameReceiver(std::string logger_name, std::vector<std::uint16_t>
       throw std::invalid_argument(
           "FrameReceiver '" + logger_ + "': frame type " +
           std::to_string(static_cast<unsigned>(t)) +
-          " is not one of 1 (valve), 2 (pose), 3 (ack); given: " + describe_types(types));
+          " is not one of 1 (valve), 2 (pose), 3 (ack), 4 (wrench); given: " +
+          describe_types(types));
     }
     types_[index(t)] = true;
   }
@@ -106,12 +107,12 @@ Reception FrameReceiver::accept(std::span<const std::uint8_t> datagram, Clock::t
 }
 
 void FrameReceiver::reset_sequences() noexcept {
-  std::fill(sequences_.begin(), sequences_.end(), std::array<Sequence, 3>{});
+  std::fill(sequences_.begin(), sequences_.end(), std::array<Sequence, kFrameTypes>{});
 }
 
 void FrameReceiver::reset_sequences(std::uint16_t agent, FrameType type) noexcept {
   const auto t = index(type);
-  if (t < 1 || t > 3) return;
+  if (t < 1 || t > kFrameTypes) return;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     if (agents_[i] == agent) sequences_[i][t - 1] = Sequence{};
   }

@@ -21,8 +21,10 @@ FrameType frame_type(const Frame& frame) noexcept {
       return FrameType::valve;
     case 1:
       return FrameType::pose;
-    default:
+    case 2:
       return FrameType::ack;
+    default:
+      return FrameType::wrench;
   }
 }
 
@@ -86,7 +88,17 @@ std::optional<FrameError> check(const PoseFrame& f) noexcept {
 }
 
 std::optional<FrameError> check(const AckFrame& f) noexcept {
-  if (f.acked_type != FrameType::valve && f.acked_type != FrameType::pose) {
+  if (f.acked_type != FrameType::valve && f.acked_type != FrameType::pose &&
+      f.acked_type != FrameType::wrench) {
+    return FrameError::out_of_range;
+  }
+  return std::nullopt;
+}
+
+std::optional<FrameError> check(const WrenchFrame& f) noexcept {
+  if (!finite(f.fx) || !finite(f.fy) || !finite(f.torque)) return FrameError::non_finite;
+  if (!(std::abs(f.fx) <= kMaxWrench && std::abs(f.fy) <= kMaxWrench &&
+        std::abs(f.torque) <= kMaxWrench)) {
     return FrameError::out_of_range;
   }
   return std::nullopt;
@@ -100,6 +112,11 @@ AckFrame make_ack(const ValveFrame& acked, std::uint32_t sequence) noexcept {
 AckFrame make_ack(const PoseFrame& acked, std::uint32_t sequence) noexcept {
   return AckFrame{
       {acked.header.agent, sequence, acked.header.step}, FrameType::pose, acked.header.sequence};
+}
+
+AckFrame make_ack(const WrenchFrame& acked, std::uint32_t sequence) noexcept {
+  return AckFrame{
+      {acked.header.agent, sequence, acked.header.step}, FrameType::wrench, acked.header.sequence};
 }
 
 std::optional<FrameHeader> ParseResult::header() const noexcept {

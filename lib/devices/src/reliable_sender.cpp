@@ -17,6 +17,8 @@ const char* type_name(FrameType t) {
       return "pose";
     case FrameType::ack:
       return "ack";
+    case FrameType::wrench:
+      return "wrench";
   }
   return "unknown";
 }
@@ -84,6 +86,11 @@ std::span<const std::uint8_t> ReliableSender::prepare(ValveFrame& frame, const I
 std::span<const std::uint8_t> ReliableSender::prepare(PoseFrame& frame, const Ipv4Endpoint& to,
                                                       Clock::time_point now) {
   return prepare_frame(frame, FrameType::pose, to, now);
+}
+
+std::span<const std::uint8_t> ReliableSender::prepare(WrenchFrame& frame, const Ipv4Endpoint& to,
+                                                      Clock::time_point now) {
+  return prepare_frame(frame, FrameType::wrench, to, now);
 }
 
 bool ReliableSender::on_ack(const AckFrame& ack) noexcept {

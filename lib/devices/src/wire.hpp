@@ -60,6 +60,15 @@ inline constexpr std::size_t kChecksum = 32;
 static_assert(kChecksum + kChecksumSize == kAckFrameSize);
 }  // namespace ack
 
+// Wrench frame: three f64 on 8-byte boundaries, no reserved bytes.
+namespace wrench {
+inline constexpr std::size_t kFx = 24;      // f64
+inline constexpr std::size_t kFy = 32;      // f64
+inline constexpr std::size_t kTorque = 40;  // f64
+inline constexpr std::size_t kChecksum = 48;
+static_assert(kChecksum + kChecksumSize == kWrenchFrameSize);
+}  // namespace wrench
+
 // Unsigned integers, least significant byte first. Callers have checked the
 // span's size against the fixed frame size before they read or write, so
 // the offsets above are always in bounds.

@@ -37,13 +37,16 @@ TEST(FrameCorpus, SeedsParseAsNamed) {
     ++seen;
   }
   EXPECT_GE(seen, 20u) << kCorpus;
-  EXPECT_GE(valid, 6u);
+  EXPECT_GE(valid, 10u);
 }
 
 TEST(FrameCorpus, PythonAndCppEncodersAgree) {
   EXPECT_EQ(read(kCorpus / "ok-valve-basic.bin"), test::bytes(encode(test::sample_valve())));
   EXPECT_EQ(read(kCorpus / "ok-pose-basic.bin"), test::bytes(encode(test::sample_pose())));
   EXPECT_EQ(read(kCorpus / "ok-ack-valve.bin"), test::bytes(encode(test::sample_ack())));
+  EXPECT_EQ(read(kCorpus / "ok-wrench-basic.bin"), test::bytes(encode(test::sample_wrench())));
+  EXPECT_EQ(read(kCorpus / "ok-ack-wrench.bin"),
+            test::bytes(encode(make_ack(test::sample_wrench(), 5))));
 }
 
 }  // namespace

@@ -39,11 +39,17 @@ TEST(FrameEncode, SizesAreFixedPerType) {
   EXPECT_EQ(frame_size(FrameType::valve), 108u);
   EXPECT_EQ(frame_size(FrameType::pose), 64u);
   EXPECT_EQ(frame_size(FrameType::ack), 36u);
+  EXPECT_EQ(frame_size(FrameType::wrench), 52u);
+  EXPECT_EQ(static_cast<int>(FrameType::wrench), 4);
   EXPECT_EQ(frame_size(static_cast<FrameType>(0)), 0u);
-  EXPECT_EQ(frame_size(static_cast<FrameType>(4)), 0u);
+  EXPECT_EQ(frame_size(static_cast<FrameType>(5)), 0u);
   EXPECT_EQ(encode(ValveFrame{}).size(), kValveFrameSize);
   EXPECT_EQ(encode(PoseFrame{}).size(), kPoseFrameSize);
   EXPECT_EQ(encode(AckFrame{}).size(), kAckFrameSize);
+  EXPECT_EQ(encode(WrenchFrame{}).size(), kWrenchFrameSize);
+  EXPECT_LE(kWrenchFrameSize, kMaxFrameSize);
+  EXPECT_EQ(frame_type(Frame{WrenchFrame{}}), FrameType::wrench);
+  EXPECT_EQ(frame_type(Frame{AckFrame{}}), FrameType::ack);
 }
 
 TEST(FrameEncode, ValveFrameBytesWrittenByHand) {
@@ -130,6 +136,25 @@ TEST(FrameEncode, AckFrameBytesWrittenByHand) {
   expect_round_trip(f);
 }
 
+TEST(FrameEncode, WrenchFrameBytesWrittenByHand) {
+  const WrenchFrame f{{5, 0x0A0B0C0Du, 7}, 1.5, -2.0, 0.25};
+  const Bytes expected = {
+      0x53, 0x4D, 0x44, 0x56,                          // magic
+      0x01, 0x04,                                      // version, type: wrench
+      0x34, 0x00,                                      // length 52
+      0x05, 0x00,                                      // agent 5
+      0x00, 0x00,                                      // reserved
+      0x0D, 0x0C, 0x0B, 0x0A,                          // sequence 0x0A0B0C0D
+      0x07, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // step 7
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xF8, 0x3F,  // fx 1.5
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xC0,  // fy -2.0
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xD0, 0x3F,  // torque 0.25
+      0x1F, 0x9E, 0xC6, 0x8C,                          // CRC-32 0x8CC69E1F
+  };
+  EXPECT_EQ(bytes(encode(f)), expected);
+  expect_round_trip(f);
+}
+
 TEST(FrameEncode, ValveRoundTripAtTheEdges) {
   ValveFrame f;
   f.header = {0xFFFF, 0xFFFFFFFFu, std::numeric_limits<std::int64_t>::min()};
@@ -168,6 +193,18 @@ TEST(FrameEncode, PoseRoundTripAtTheEdges) {
   expect_round_trip(occluded);
 }
 
+TEST(FrameEncode, WrenchRoundTripAtTheEdges) {
+  expect_round_trip(WrenchFrame{{0xFFFF, 0xFFFFFFFFu, std::numeric_limits<std::int64_t>::min()},
+                                kMaxWrench,
+                                -kMaxWrench,
+                                -0.0});
+  expect_round_trip(WrenchFrame{{0, 0, std::numeric_limits<std::int64_t>::max()},
+                                kDenormMin,
+                                -kDenormMin,
+                                std::nextafter(kMaxWrench, 0.0)});
+  expect_round_trip(WrenchFrame{});  // all +0.0: an agent waiting for its first command
+}
+
 TEST(FrameEncode, AckRoundTripAndMakeAck) {
   expect_round_trip(AckFrame{{0xFFFF, 0xFFFFFFFFu, std::numeric_limits<std::int64_t>::min()},
                              FrameType::pose,
@@ -181,6 +218,12 @@ TEST(FrameEncode, AckRoundTripAndMakeAck) {
   EXPECT_EQ(a.acked_sequence, v.header.sequence);
   EXPECT_EQ(make_ack(test::sample_pose(), 1).acked_type, FrameType::pose);
   expect_round_trip(a);
+  const WrenchFrame w = test::sample_wrench();
+  const AckFrame aw = make_ack(w, 9);
+  EXPECT_EQ(aw.header, (FrameHeader{w.header.agent, 9, w.header.step}));
+  EXPECT_EQ(aw.acked_type, FrameType::wrench);
+  EXPECT_EQ(aw.acked_sequence, w.header.sequence);
+  expect_round_trip(aw);
 }
 
 // Random valid frames of every type, values spread over many binades.
@@ -208,8 +251,17 @@ TEST(FrameEncode, RandomFramesRoundTripExactly) {
 
     const PoseFrame p{h, any_finite(), any_finite(), any_finite(), any_finite(), false};
     expect_round_trip(p);
-    expect_round_trip(AckFrame{h, (u64() & 1) ? FrameType::valve : FrameType::pose,
-                               static_cast<std::uint32_t>(u64())});
+    constexpr FrameType kAcked[] = {FrameType::valve, FrameType::pose, FrameType::wrench};
+    expect_round_trip(AckFrame{h, kAcked[u64() % 3], static_cast<std::uint32_t>(u64())});
+    // Every binade up to the limit, both signs, and the limit itself.
+    auto wrench_value = [&] {
+      const double x = std::ldexp(unit(rng), -static_cast<int>(u64() % 1100)) * kMaxWrench;
+      return (u64() & 1) ? -x : x;
+    };
+    const WrenchFrame w{h, wrench_value(), wrench_value(),
+                        n % 97 == 0 ? kMaxWrench : wrench_value()};
+    ASSERT_FALSE(check(w).has_value());
+    expect_round_trip(w);
   }
 }
 
@@ -222,6 +274,15 @@ TEST(FrameEncode, CheckMatchesWhatTheParserWouldSay) {
   v.period = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(check(v), FrameError::non_finite);  // non-finite is reported first
   EXPECT_EQ(parse_frame(encode(v)).error(), FrameError::non_finite);
+
+  WrenchFrame w = test::sample_wrench();
+  EXPECT_FALSE(check(w).has_value());
+  w.torque = std::nextafter(kMaxWrench, 2e6);
+  EXPECT_EQ(check(w), FrameError::out_of_range);
+  EXPECT_EQ(parse_frame(encode(w)).error(), FrameError::out_of_range);
+  w.fx = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(check(w), FrameError::non_finite);
+  EXPECT_EQ(parse_frame(encode(w)).error(), FrameError::non_finite);
 }
 
 }  // namespace

@@ -39,6 +39,12 @@ Bytes pose(std::uint16_t agent, std::uint32_t sequence) {
   return bytes(encode(f));
 }
 
+Bytes wrench(std::uint16_t agent, std::uint32_t sequence, std::int64_t step = 10) {
+  WrenchFrame f = test::sample_wrench();
+  f.header = {agent, sequence, step};
+  return bytes(encode(f));
+}
+
 Bytes ack(std::uint16_t agent, std::uint32_t sequence) {
   AckFrame f = test::sample_ack();
   f.header = {agent, sequence, 10};
@@ -119,6 +125,56 @@ TEST(FrameReceiver, SequencesAreKeptPerAgentAndType) {
   EXPECT_EQ(rx.accept(valve(0, 3)).reason, RejectReason::stale);
 }
 
+TEST(FrameReceiver, WrenchFramesAreTakenWhenListed) {
+  FrameReceiver rx("test.receiver", {0, 1, 2}, {FrameType::wrench});
+  const Reception r = rx.accept(wrench(2, 40, 7));
+  ASSERT_TRUE(r.apply());
+  EXPECT_TRUE(r.ack()) << "wrench frames are acked like valve and pose frames";
+  ASSERT_TRUE(r.frame.has_value());
+  const auto& w = std::get<WrenchFrame>(*r.frame);
+  EXPECT_EQ(w, (WrenchFrame{{2, 40, 7}, 0.25, -0.125, 0.0375}));
+  EXPECT_EQ(make_ack(w, 0).acked_type, FrameType::wrench);
+
+  // The same sequence rules as every type: a resend is acked again, not
+  // applied; an older one is stale; sequences wrap.
+  const Reception again = rx.accept(wrench(2, 40, 7));
+  EXPECT_EQ(again.disposition, Disposition::ack_only);
+  EXPECT_TRUE(again.ack());
+  EXPECT_EQ(again.reason, RejectReason::duplicate);
+  EXPECT_EQ(rx.accept(wrench(2, 39)).reason, RejectReason::stale);
+  EXPECT_FALSE(rx.accept(wrench(2, 39)).ack());
+  ASSERT_TRUE(rx.accept(wrench(1, 0xFFFFFFFFu)).apply());
+  EXPECT_TRUE(rx.accept(wrench(1, 0)).apply()) << "0 follows 0xFFFFFFFF";
+  EXPECT_EQ(rx.accept(wrench(3, 1)).reason, RejectReason::unknown_agent);
+  EXPECT_EQ(rx.accept(valve(0, 1)).reason, RejectReason::unexpected_type);
+  EXPECT_EQ(rx.accepted(), 3u);
+
+  rx.reset_sequences(2, FrameType::wrench);
+  EXPECT_TRUE(rx.accept(wrench(2, 0)).apply()) << "a restarted sender starts again at 0";
+  rx.reset_sequences();
+  EXPECT_TRUE(rx.accept(wrench(1, 0)).apply());
+}
+
+TEST(FrameReceiver, WrenchFramesAreUnexpectedUnlessListed) {
+  FrameReceiver rx("test.receiver", {0, 1}, {FrameType::valve, FrameType::pose, FrameType::ack});
+  const Reception r = rx.accept(wrench(0, 1));
+  EXPECT_EQ(r.disposition, Disposition::drop);
+  EXPECT_FALSE(r.ack());
+  EXPECT_EQ(r.reason, RejectReason::unexpected_type);
+  EXPECT_EQ(rx.count(RejectReason::unexpected_type), 1u);
+}
+
+TEST(FrameReceiver, WrenchSequencesAreTheirOwn) {
+  FrameReceiver rx("test.receiver", {0}, {FrameType::valve, FrameType::wrench});
+  ASSERT_TRUE(rx.accept(valve(0, 50)).apply());
+  EXPECT_TRUE(rx.accept(wrench(0, 3)).apply()) << "wrench frames have their own sequence";
+  EXPECT_TRUE(rx.accept(valve(0, 51)).apply());
+  EXPECT_EQ(rx.accept(wrench(0, 2)).reason, RejectReason::stale);
+  rx.reset_sequences(0, FrameType::valve);
+  EXPECT_EQ(rx.accept(wrench(0, 3)).reason, RejectReason::duplicate)
+      << "resetting the valve sequence leaves the wrench one";
+}
+
 TEST(FrameReceiver, UnknownAgentAndUnexpectedTypeAreCounted) {
   FrameReceiver rx = valve_receiver();
   EXPECT_EQ(rx.accept(valve(4, 1)).reason, RejectReason::unknown_agent);
@@ -166,7 +222,9 @@ TEST(FrameReceiver, ConstructorRejectsAnEmptyOrInvalidConfiguration) {
     EXPECT_NE(what.find("'gw.actuator'"), std::string::npos) << what;
     EXPECT_NE(what.find("frame type 7"), std::string::npos) << what;
     EXPECT_NE(what.find("given: 1, 7"), std::string::npos) << what;
+    EXPECT_NE(what.find("4 (wrench)"), std::string::npos) << what;
   }
+  EXPECT_THROW(FrameReceiver("x", {0}, {static_cast<FrameType>(5)}), std::invalid_argument);
   // Repeated agents are harmless.
   FrameReceiver rx("x", {2, 2, 0, 2}, {FrameType::valve});
   EXPECT_TRUE(rx.accept(valve(2, 0)).apply());
@@ -176,7 +234,8 @@ TEST(FrameReceiver, ConstructorRejectsAnEmptyOrInvalidConfiguration) {
 // A stream of mostly mutated datagrams: every one is either applied or
 // counted under exactly one reason, and the parser's verdict is respected.
 TEST(FrameReceiver, RandomizedStreamCountsEveryRejection) {
-  FrameReceiver rx("test.receiver", {0, 1, 2, 3}, {FrameType::valve, FrameType::ack});
+  FrameReceiver rx("test.receiver", {0, 1, 2, 3},
+                   {FrameType::valve, FrameType::ack, FrameType::wrench});
   std::mt19937_64 rng(314159);
   std::uint32_t next_sequence[8][4] = {};
   std::uint64_t applied = 0, rejected = 0, acked = 0;
@@ -184,14 +243,15 @@ TEST(FrameReceiver, RandomizedStreamCountsEveryRejection) {
   constexpr int kDatagrams = 100'000;
   for (int n = 0; n < kDatagrams; ++n) {
     const auto agent = static_cast<std::uint16_t>(rng() % 6);  // 4 and 5 unknown
-    const auto kind = static_cast<unsigned>(rng() % 3);        // pose unexpected
+    const auto kind = static_cast<unsigned>(rng() % 4);        // pose unexpected
     std::uint32_t& seq = next_sequence[agent][kind];
     // Mostly forward, sometimes a repeat or a step back.
     const unsigned roll = static_cast<unsigned>(rng() % 10);
     const std::uint32_t s = roll == 0 ? seq - 1 : roll == 1 ? seq - 5 : seq++;
     Bytes d = kind == 0   ? valve(agent, s, static_cast<std::int64_t>(rng()))
               : kind == 1 ? pose(agent, s)
-                          : ack(agent, s);
+              : kind == 2 ? ack(agent, s)
+                          : wrench(agent, s, static_cast<std::int64_t>(rng()));
     switch (rng() % 8) {
       case 0:
       case 1:

@@ -29,7 +29,8 @@ FrameError error_of(const Bytes& d) {
 
 std::vector<Bytes> samples() {
   return {bytes(encode(test::sample_valve())), bytes(encode(test::sample_pose())),
-          bytes(encode(test::sample_ack()))};
+          bytes(encode(test::sample_ack())), bytes(encode(test::sample_wrench())),
+          bytes(encode(make_ack(test::sample_wrench(), 3)))};
 }
 
 TEST(FrameReject, SamplesAreValid) {
@@ -64,7 +65,7 @@ TEST(FrameReject, BadVersion) {
 }
 
 TEST(FrameReject, BadType) {
-  for (std::uint8_t t : {0, 4, 0x81, 255}) {
+  for (std::uint8_t t : {0, 5, 0x81, 0x84, 255}) {
     Bytes d = bytes(encode(test::sample_valve()));
     d[test::kOffType] = t;
     resign(d);
@@ -93,6 +94,13 @@ TEST(FrameReject, BadLength) {
   d[test::kOffType] = static_cast<std::uint8_t>(FrameType::pose);
   resign(d);
   EXPECT_EQ(error_of(d), FrameError::bad_length);
+  d[test::kOffType] = static_cast<std::uint8_t>(FrameType::wrench);
+  resign(d);
+  EXPECT_EQ(error_of(d), FrameError::bad_length);
+  d = bytes(encode(test::sample_wrench()));
+  d[test::kOffType] = static_cast<std::uint8_t>(FrameType::ack);
+  resign(d);
+  EXPECT_EQ(error_of(d), FrameError::bad_length);
 }
 
 TEST(FrameReject, BadChecksum) {
@@ -118,7 +126,9 @@ TEST(FrameReject, BadReserved) {
   const Bytes valve = bytes(encode(test::sample_valve()));
   const Bytes pose = bytes(encode(test::sample_pose()));
   const Bytes ack = bytes(encode(test::sample_ack()));
-  for (const Bytes& d : {valve, pose, ack}) {
+  const Bytes wrench = bytes(encode(test::sample_wrench()));
+  // The wrench frame has no payload reserved bytes or flags: only the header's.
+  for (const Bytes& d : {valve, pose, ack, wrench}) {
     expect_reserved(d, test::kOffReserved, 1);
     expect_reserved(d, test::kOffReserved + 1, 0x80);
   }
@@ -147,6 +157,10 @@ TEST(FrameReject, NonFiniteWithCorrectChecksum) {
   const Bytes pose = bytes(encode(test::sample_pose()));
   for (std::size_t at : {test::kOffPoseTime, test::kOffPoseX, test::kOffPoseY, test::kOffPosePhi}) {
     fields.emplace_back(pose, at);
+  }
+  const Bytes wrench = bytes(encode(test::sample_wrench()));
+  for (std::size_t at : {test::kOffWrenchFx, test::kOffWrenchFy, test::kOffWrenchTorque}) {
+    fields.emplace_back(wrench, at);
   }
   for (const auto& [base, at] : fields) {
     for (double v : bad) {
@@ -203,7 +217,7 @@ TEST(FrameReject, OutOfRangePoseAndAck) {
   p.phi = -0.0;
   EXPECT_EQ(error_of(bytes(encode(p))), FrameError::out_of_range);
 
-  for (std::uint8_t t : {0, 3, 4, 255}) {
+  for (std::uint8_t t : {0, 3, 5, 255}) {
     Bytes d = bytes(encode(test::sample_ack()));
     d[test::kOffAckType] = t;
     resign(d);
@@ -213,6 +227,43 @@ TEST(FrameReject, OutOfRangePoseAndAck) {
     ASSERT_TRUE(r.header().has_value());
     EXPECT_EQ(*r.header(), test::sample_ack().header);
   }
+}
+
+TEST(FrameReject, OutOfRangeWrench) {
+  // |fx|, |fy|, |torque| <= kMaxWrench = 1e6 (docs/protocol.md): the limit
+  // itself is in range, the next double beyond it is not, either sign.
+  EXPECT_EQ(kMaxWrench, 1e6);
+  const double over = std::nextafter(kMaxWrench, 2e6);
+  for (std::size_t field = 0; field < 3; ++field) {
+    for (double v : {over, -over, 1e300, -std::numeric_limits<double>::max()}) {
+      WrenchFrame f = test::sample_wrench();
+      (field == 0 ? f.fx : field == 1 ? f.fy : f.torque) = v;
+      const ParseResult r = parse_frame(encode(f));
+      ASSERT_FALSE(r.ok()) << field << " " << v;
+      EXPECT_EQ(r.error(), FrameError::out_of_range) << field << " " << v;
+      ASSERT_TRUE(r.header().has_value());
+      EXPECT_EQ(*r.header(), f.header);
+    }
+    for (double v : {kMaxWrench, -kMaxWrench, -0.0, 0.0}) {
+      WrenchFrame f = test::sample_wrench();
+      (field == 0 ? f.fx : field == 1 ? f.fy : f.torque) = v;
+      EXPECT_TRUE(parse_frame(encode(f)).ok()) << field << " " << v;
+    }
+  }
+  // Non-finite is reported before out of range.
+  WrenchFrame f = test::sample_wrench();
+  f.fx = 2e6;
+  f.torque = kNaN;
+  EXPECT_EQ(error_of(bytes(encode(f))), FrameError::non_finite);
+}
+
+TEST(FrameReject, AckOfAWrenchFrameIsValid) {
+  Bytes d = bytes(encode(test::sample_ack()));
+  d[test::kOffAckType] = static_cast<std::uint8_t>(FrameType::wrench);
+  resign(d);
+  const ParseResult r = parse_frame(d);
+  ASSERT_TRUE(r.ok()) << frame_error_name(r.error());
+  EXPECT_EQ(std::get<AckFrame>(r.frame()).acked_type, FrameType::wrench);
 }
 
 TEST(FrameReject, CheckOrder) {
@@ -276,19 +327,22 @@ TEST(FrameReject, EverySingleBitFlipIsRejected) {
 // CRC-32 has Hamming distance 5 at these lengths, so two flipped bits are
 // caught as well; this checks the whole pipeline, not just the polynomial.
 TEST(FrameReject, EveryDoubleBitFlipIsRejected) {
-  const Bytes good = bytes(encode(test::sample_pose()));
-  const std::size_t bits = good.size() * 8;
-  std::size_t tried = 0;
-  for (std::size_t a = 0; a < bits; ++a) {
-    for (std::size_t b = a + 1; b < bits; ++b) {
-      Bytes d = good;
-      d[a / 8] = static_cast<std::uint8_t>(d[a / 8] ^ (1u << (a % 8)));
-      d[b / 8] = static_cast<std::uint8_t>(d[b / 8] ^ (1u << (b % 8)));
-      ASSERT_FALSE(parse_frame(d).ok()) << "bits " << a << " and " << b;
-      ++tried;
+  for (const Bytes& good :
+       {bytes(encode(test::sample_pose())), bytes(encode(test::sample_wrench()))}) {
+    const std::size_t bits = good.size() * 8;
+    std::size_t tried = 0;
+    for (std::size_t a = 0; a < bits; ++a) {
+      for (std::size_t b = a + 1; b < bits; ++b) {
+        Bytes d = good;
+        d[a / 8] = static_cast<std::uint8_t>(d[a / 8] ^ (1u << (a % 8)));
+        d[b / 8] = static_cast<std::uint8_t>(d[b / 8] ^ (1u << (b % 8)));
+        ASSERT_FALSE(parse_frame(d).ok())
+            << "size " << good.size() << " bits " << a << " and " << b;
+        ++tried;
+      }
     }
+    EXPECT_EQ(tried, bits * (bits - 1) / 2);
   }
-  EXPECT_EQ(tried, bits * (bits - 1) / 2);
 }
 
 TEST(FrameReject, EveryTruncationAndExtensionIsRejected) {

@@ -40,6 +40,15 @@ inline AckFrame sample_ack() {
   return make_ack(sample_valve(), 5);
 }
 
+inline WrenchFrame sample_wrench() {
+  WrenchFrame f;
+  f.header = {1, 12, 300};
+  f.fx = 0.25;
+  f.fy = -0.125;
+  f.torque = 0.0375;
+  return f;
+}
+
 template <std::size_t N>
 Bytes bytes(const std::array<std::uint8_t, N>& a) {
   return Bytes(a.begin(), a.end());
@@ -90,5 +99,8 @@ inline constexpr std::size_t kOffPoseReserved = 57;  // 3 bytes
 inline constexpr std::size_t kOffAckType = 24;
 inline constexpr std::size_t kOffAckReserved = 25;  // 3 bytes
 inline constexpr std::size_t kOffAckSequence = 28;
+inline constexpr std::size_t kOffWrenchFx = 24;
+inline constexpr std::size_t kOffWrenchFy = 32;
+inline constexpr std::size_t kOffWrenchTorque = 40;
 
 }  // namespace smcpc::devices::test

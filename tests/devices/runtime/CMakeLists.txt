@@ -1,9 +1,11 @@
 # The device side at run time: the UDP socket and links (acks, resends), the
-# gateway and plant cores, the closed loop over real UDP on 127.0.0.1, and
-# `smcpc simulate` with plant.model: table.
+# gateway and plant cores (valve and wrench frames), the closed loops over
+# real UDP on 127.0.0.1 and over frames in process, and `smcpc simulate` with
+# plant.model: table.
 add_executable(devices_runtime_tests
   actuator_gateway_test.cpp
   closed_loop_udp_test.cpp
+  discrete_devices_test.cpp
   frame_link_test.cpp
   sensor_gateway_test.cpp
   simulate_table_test.cpp

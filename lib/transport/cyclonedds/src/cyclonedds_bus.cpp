@@ -2,6 +2,8 @@
 // the delivery thread are in readers.cpp.
 #include "smcpc/transport/cyclonedds_bus.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <type_traits>
 
@@ -124,6 +126,16 @@ int CycloneDdsBus::matched_readers(Topic topic) const {
   dds_publication_matched_status_t st{};
   if (dds_get_publication_matched_status(writers_[index(topic)], &st) < 0) return 0;
   return static_cast<int>(st.current_count);
+}
+
+bool CycloneDdsBus::flush(std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  bool all = true;
+  for (const Entity w : writers_) {
+    const auto left = std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
+    all = dds_wait_for_acks(w, static_cast<dds_duration_t>(left.count())) == DDS_RETCODE_OK && all;
+  }
+  return all;
 }
 
 int CycloneDdsBus::matched_writers(Topic topic) const {

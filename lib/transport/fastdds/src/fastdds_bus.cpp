@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -156,6 +157,22 @@ class FastDdsBus final : public DdsBus {
   }
 
   std::uint64_t write_failures() const { return write_failures_.load(); }
+
+  bool flush(std::chrono::milliseconds timeout) override {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    bool all = true;
+    for (Topic t : kAllTopics) {
+      dds::DataWriter* w = nullptr;
+      visit(*this, t, [&](auto& e) { w = e.writer; });
+      const auto left =
+          std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
+      const auto ns = left.count();
+      const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
+                                             static_cast<std::uint32_t>(ns % 1000000000));
+      all = (w != nullptr && w->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK) && all;
+    }
+    return all;
+  }
 
  protected:
   void write(const runtime::PoseSample& s) override { send(pose_, s); }

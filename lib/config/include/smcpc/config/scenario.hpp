@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "smcpc/control/reference.hpp"
@@ -193,6 +194,35 @@ struct DevicesConfig {
   std::vector<ActuatorGatewayConfig> actuator_gateways;
 };
 
+/// How `smcpc launch` treats a process that exits or dies on its own.
+enum class RestartPolicy {
+  never,       ///< the run fails with it
+  on_failure,  ///< restarted after a non-zero exit or a crash, up to `retries` times
+};
+
+struct RestartConfig {
+  RestartPolicy policy = RestartPolicy::never;
+  int retries = 3;       ///< restarts at most, >= 0 (on_failure)
+  double backoff = 0.5;  ///< [s] > 0, before the first restart; doubled for each further one
+};
+
+/// The process kinds `smcpc launch` derives from a scenario.
+inline constexpr std::string_view kProcessKinds[] = {"plant", "sensor-gateway", "actuator-gateway",
+                                                     "cloud-node", "recorder"};
+
+/// `hosts:` and `launch:`: where each process of the topology runs and how the
+/// launcher supervises it. Process names: each cloud's name, each actuator
+/// gateway's name (an agent's name when devices.actuator_gateways is empty),
+/// "plant", "sensor-gateway" and "recorder".
+struct LaunchConfig {
+  std::map<std::string, std::string> hosts;      ///< process name -> host; unset: localhost
+  std::map<std::string, std::string> vendors;    ///< process name -> fastdds | cyclonedds
+  std::map<std::string, RestartConfig> restart;  ///< process kind -> policy; unset: never
+  double grace_period = 5.0;                     ///< [s] > 0, from SIGTERM to SIGKILL when stopping
+  double start_timeout = 60.0;  ///< [s] > 0, for every DDS endpoint to match before step 0
+  double wait_report = 5.0;     ///< [s] > 0, a lockstep wait this long says what it waits for
+};
+
 struct Scenario {
   std::string name;
   std::string source;  ///< the file it was loaded from
@@ -203,6 +233,7 @@ struct Scenario {
   std::vector<Agent> agents;
   PlantConfig plant;
   DevicesConfig devices;
+  LaunchConfig launch;
 
   /// Index of an agent by name, or -1.
   int agent_index(const std::string& agent_name) const;

@@ -3,15 +3,17 @@
 // it (frame_receiver.hpp) and the resend bookkeeping behind it
 // (reliable_sender.hpp). What each device process owns per socket:
 //
-//   actuator gateway  sends valve frames to the plant, takes acks
-//   plant             takes valve frames (acks them), sends pose frames, takes acks
+//   actuator gateway  sends valve frames (plant.model: discrete: wrench frames)
+//                     to the plant, takes acks
+//   plant             takes valve (or wrench) frames (acks them), sends pose
+//                     frames, takes acks
 //   sensor gateway    takes pose frames (acks them)
 //
 // pump() is the only receiving call: it waits a bounded time for the first
-// datagram, drains what is queued, passes every new valve or pose frame to
-// the handler and, when reliable, acknowledges it (and a duplicate again)
-// to the address it came from, settles acks, then hands out the resends
-// that are due. Nothing it receives is trusted before FrameReceiver has
+// datagram, drains what is queued, passes every new valve, pose or wrench
+// frame to the handler and, when reliable, acknowledges it (and a duplicate
+// again) to the address it came from, settles acks, then hands out the
+// resends that are due. Nothing it receives is trusted before FrameReceiver has
 // checked it; everything dropped is counted there.
 //
 // Acks are filtered by sequence per agent like any frame, so one link takes
@@ -41,8 +43,8 @@ namespace smcpc::devices {
 struct FrameLinkOptions {
   std::string name = "devices.link";  ///< spdlog logger name, e.g. "plant.link"
   std::vector<std::uint16_t> agents;  ///< agents served; frames about others are dropped
-  /// Valve and/or pose: the frames handed to the handler. May be empty (a
-  /// link that only sends); acks are always taken.
+  /// Valve, pose and/or wrench: the frames handed to the handler. May be
+  /// empty (a link that only sends); acks are always taken.
   std::vector<FrameType> takes;
   bool reliable = true;  ///< lockstep: ack, keep and resend; realtime: fire and forget
   std::chrono::nanoseconds resend_timeout = std::chrono::milliseconds(20);  ///< > 0
@@ -50,7 +52,7 @@ struct FrameLinkOptions {
   std::size_t max_batch = 1024;  ///< datagrams drained per pump() at most, > 0
 };
 
-/// Called for every new valve or pose frame, with the sender's address.
+/// Called for every new valve, pose or wrench frame, with the sender's address.
 using FrameHandler = std::function<void(const Frame& frame, const Ipv4Endpoint& from)>;
 
 class FrameLink {
@@ -69,6 +71,7 @@ class FrameLink {
   /// link retries at the next timeout).
   bool send(ValveFrame frame, const Ipv4Endpoint& to);
   bool send(PoseFrame frame, const Ipv4Endpoint& to);
+  bool send(WrenchFrame frame, const Ipv4Endpoint& to);
 
   /// See the file comment. Returns the number of datagrams received.
   std::size_t pump(std::chrono::nanoseconds wait);
@@ -103,7 +106,7 @@ class FrameLink {
   // The ack counter per served agent (parallel to options_.agents).
   std::vector<std::uint32_t> ack_sequences_;
   // Who last sent an accepted frame, per served agent and type (index type - 1).
-  std::vector<std::array<std::optional<Ipv4Endpoint>, 3>> senders_;
+  std::vector<std::array<std::optional<Ipv4Endpoint>, kFrameTypes>> senders_;
   void follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from);
   std::uint64_t injected_losses_ = 0;
   std::uint64_t acks_sent_ = 0;

@@ -62,8 +62,8 @@ constexpr bool sequence_newer(std::uint32_t candidate, std::uint32_t reference) 
 
 /// What the caller does with a datagram.
 enum class Disposition : std::uint8_t {
-  apply,     ///< new: use the frame, and ack it if it is a valve or pose frame
-  ack_only,  ///< a duplicate valve or pose frame: ack it again, do not use it
+  apply,     ///< new: use the frame, and ack it if it is not an ack frame
+  ack_only,  ///< a duplicate valve, pose or wrench frame: ack it again, do not use it
   drop,      ///< nothing to do (a duplicate ack frame is simply dropped)
 };
 
@@ -86,7 +86,8 @@ class FrameReceiver {
 
   /// `logger_name` is looked up with spdlog::get() when a line is due (the
   /// default logger if there is none by then). `agents` are the agent
-  /// indices served (duplicates allowed), `types` the frame types taken.
+  /// indices served (duplicates allowed), `types` the frame types taken
+  /// (any of valve, pose, ack, wrench).
   /// Throws std::invalid_argument if either is empty or a type is not a
   /// FrameType.
   FrameReceiver(std::string logger_name, std::vector<std::uint16_t> agents,
@@ -137,8 +138,8 @@ class FrameReceiver {
   std::string logger_;
   std::vector<std::uint16_t> agents_;  // sorted, unique
   // Per served agent (parallel to agents_), per type (index = value - 1).
-  std::vector<std::array<Sequence, 3>> sequences_;
-  std::array<bool, 4> types_{};  // index = FrameType value
+  std::vector<std::array<Sequence, kFrameTypes>> sequences_;
+  std::array<bool, kFrameTypes + 1> types_{};  // index = FrameType value
   std::array<Tally, kRejectReasons> tallies_{};
   std::uint64_t accepted_ = 0;
 };

@@ -1,9 +1,10 @@
 #pragma once
 // The device datagram formats; docs/protocol.md is the byte-level reference.
 //
-//   valve frame  actuator gateway -> valve board (or the plant standing in)
-//   pose frame   motion-capture relay (or the plant) -> sensor gateway
-//   ack frame    receiver -> sender, so that lockstep can resend a lost one
+//   valve frame   actuator gateway -> valve board (or the plant standing in)
+//   pose frame    motion-capture relay (or the plant) -> sensor gateway
+//   ack frame     receiver -> sender, so that lockstep can resend a lost one
+//   wrench frame  ideal actuator gateway -> plant (plant.model: discrete)
 //
 // Each type has one fixed size. Fields are little-endian and written byte by
 // byte, so neither the host's byte order nor struct padding reaches the wire.
@@ -30,13 +31,15 @@ namespace smcpc::devices {
 inline constexpr std::uint32_t kFrameMagic = 0x56444D53u;
 inline constexpr std::uint8_t kProtocolVersion = 1;
 
-enum class FrameType : std::uint8_t { valve = 1, pose = 2, ack = 3 };
+enum class FrameType : std::uint8_t { valve = 1, pose = 2, ack = 3, wrench = 4 };
+inline constexpr std::size_t kFrameTypes = 4;  ///< FrameType values are 1 .. kFrameTypes
 
 inline constexpr std::size_t kHeaderSize = 24;       ///< [bytes] common to all types
 inline constexpr std::size_t kChecksumSize = 4;      ///< [bytes] CRC-32, last in every frame
 inline constexpr std::size_t kValveFrameSize = 108;  ///< [bytes] whole datagram
 inline constexpr std::size_t kPoseFrameSize = 64;    ///< [bytes] whole datagram
 inline constexpr std::size_t kAckFrameSize = 36;     ///< [bytes] whole datagram
+inline constexpr std::size_t kWrenchFrameSize = 52;  ///< [bytes] whole datagram
 inline constexpr std::size_t kMaxFrameSize = kValveFrameSize;
 
 /// The fixed datagram size of a type [bytes]; 0 for a value that names no type.
@@ -48,12 +51,17 @@ constexpr std::size_t frame_size(FrameType type) noexcept {
       return kPoseFrameSize;
     case FrameType::ack:
       return kAckFrameSize;
+    case FrameType::wrench:
+      return kWrenchFrameSize;
   }
   return 0;
 }
 
 inline constexpr std::size_t kMaxValves = 8;  ///< on-time slots in a valve frame
 inline constexpr double kMaxPeriod = 10.0;    ///< [s] longest valve period T accepted
+/// [N], [N m] largest |fx|, |fy|, |torque| of a wrench frame: far beyond any
+/// ABS, a guard against values that would overflow the model.
+inline constexpr double kMaxWrench = 1e6;
 
 /// The header fields that carry information (magic, version, type, length
 /// and the reserved field are implied by the frame's C++ type).
@@ -93,12 +101,24 @@ struct PoseFrame {
 /// the acked frame's; its sequence is the acker's own (per agent, for acks).
 struct AckFrame {
   FrameHeader header;
-  FrameType acked_type = FrameType::valve;  ///< valve or pose (acks are not acked)
+  FrameType acked_type = FrameType::valve;  ///< valve, pose or wrench (acks are not acked)
   std::uint32_t acked_sequence = 0;         ///< the acked frame's header sequence
   friend bool operator==(const AckFrame&, const AckFrame&) = default;
 };
 
-using Frame = std::variant<ValveFrame, PoseFrame, AckFrame>;
+/// Ideal actuator gateway -> plant: the ideal actuator's board. The
+/// inertial-frame force and torque applied during step header.step, what
+/// the exact discrete model (plant.model: discrete) realises exactly.
+struct WrenchFrame {
+  FrameHeader header;
+  double fx = 0.0;      ///< [N] inertial frame, |fx| <= kMaxWrench
+  double fy = 0.0;      ///< [N] inertial frame, |fy| <= kMaxWrench
+  double torque = 0.0;  ///< [N m] about z, |torque| <= kMaxWrench
+  friend bool operator==(const WrenchFrame&, const WrenchFrame&) = default;
+};
+
+/// One alternative per type; new types are appended, so indices stay.
+using Frame = std::variant<ValveFrame, PoseFrame, AckFrame, WrenchFrame>;
 
 FrameType frame_type(const Frame& frame) noexcept;
 const FrameHeader& frame_header(const Frame& frame) noexcept;
@@ -127,14 +147,17 @@ std::string_view frame_error_name(FrameError error) noexcept;
 std::optional<FrameError> check(const ValveFrame& frame) noexcept;
 std::optional<FrameError> check(const PoseFrame& frame) noexcept;
 std::optional<FrameError> check(const AckFrame& frame) noexcept;
+std::optional<FrameError> check(const WrenchFrame& frame) noexcept;
 
 std::array<std::uint8_t, kValveFrameSize> encode(const ValveFrame& frame) noexcept;
 std::array<std::uint8_t, kPoseFrameSize> encode(const PoseFrame& frame) noexcept;
 std::array<std::uint8_t, kAckFrameSize> encode(const AckFrame& frame) noexcept;
+std::array<std::uint8_t, kWrenchFrameSize> encode(const WrenchFrame& frame) noexcept;
 
 /// The ack for `acked`; `sequence` is the acker's own counter.
 AckFrame make_ack(const ValveFrame& acked, std::uint32_t sequence) noexcept;
 AckFrame make_ack(const PoseFrame& acked, std::uint32_t sequence) noexcept;
+AckFrame make_ack(const WrenchFrame& acked, std::uint32_t sequence) noexcept;
 
 /// Either a frame or the first error found.
 class ParseResult {

@@ -64,6 +64,8 @@ class ReliableSender {
                                         Clock::time_point now);
   std::span<const std::uint8_t> prepare(PoseFrame& frame, const Ipv4Endpoint& to,
                                         Clock::time_point now);
+  std::span<const std::uint8_t> prepare(WrenchFrame& frame, const Ipv4Endpoint& to,
+                                        Clock::time_point now);
 
   /// Settles the outstanding frame the ack names (agent, acked_type,
   /// acked_sequence). False, counted in unmatched_acks, if there is none.

@@ -2,12 +2,12 @@
 // The actuator side of one agent: commands pass through the actuator delay
 // line; at step k the input is the element for step k of the newest command
 // released, held at its last element beyond the sequence (eq. 26), and zero
-// before any command has arrived (u(k) = 0 for k < a_i).
-
-#include <optional>
+// before any command has arrived (u(k) = 0 for k < a_i). The rule is
+// CommandHold's (command_hold.hpp), which IdealActuatorGatewayCore follows as
+// well.
 
 #include "smcpc/runtime/bus.hpp"
-#include "smcpc/runtime/delay_line.hpp"
+#include "smcpc/runtime/command_hold.hpp"
 
 namespace smcpc::runtime {
 
@@ -23,8 +23,7 @@ class ActuatorComponent {
  private:
   AgentId agent_;
   Bus& bus_;
-  DelayLine<CommandSample> line_;
-  std::optional<CommandSample> latest_;
+  CommandHold hold_;
 };
 
 }  // namespace smcpc::runtime

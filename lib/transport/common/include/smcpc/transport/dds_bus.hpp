@@ -61,6 +61,11 @@ class DdsBus : public runtime::Bus {
   /// Writers matched by this bus's reader of `topic` (0 if it has none),
   /// including this bus's own writer of that topic.
   virtual int matched_writers(Topic topic) const = 0;
+  /// Blocks until every sample written so far is acknowledged by every
+  /// matched reliable reader, or the timeout; true if all were. A process
+  /// calls it before it leaves, so that its last samples are not lost with
+  /// its participant.
+  virtual bool flush(std::chrono::milliseconds timeout) = 0;
   /// Polls until matched_readers(topic) >= n or the timeout; true if reached.
   bool wait_for_readers(Topic topic, int n, std::chrono::milliseconds timeout) const;
   bool wait_for_writers(Topic topic, int n, std::chrono::milliseconds timeout) const;

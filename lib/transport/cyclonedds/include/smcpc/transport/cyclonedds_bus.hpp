@@ -46,6 +46,7 @@ class CycloneDdsBus final : public DdsBus {
   /// Writers matched by this bus's reader of `topic`, this bus's own writer
   /// included (0 if nothing subscribed to `topic`).
   int matched_writers(Topic topic) const override;
+  bool flush(std::chrono::milliseconds timeout) override;
 
   /// dds_write calls that failed. They are counted and logged at most once a
   /// second, never thrown: publishing sits on the per-step path.

@@ -1,0 +1,53 @@
+#pragma once
+// The processes a scenario implies when it runs distributed (`smcpc launch`,
+// or the daemons started by hand or by systemd): one plant, one sensor
+// gateway, one actuator gateway per devices.actuator_gateways entry (one per
+// agent when there is none), one cloud-node daemon per cloud, one recorder.
+// Every process derives the same topology from the same file, so each knows,
+// without being told, which DDS endpoints it must see matched before step 0.
+
+#include <string>
+#include <vector>
+
+#include "smcpc/config/scenario.hpp"
+#include "smcpc/runtime/queued_bus.hpp"
+
+namespace smcpc::runtime {
+
+enum class ProcessKind { plant, sensor_gateway, actuator_gateway, cloud_node, recorder };
+/// "plant", "sensor-gateway", "actuator-gateway", "cloud-node", "recorder".
+const char* process_kind_name(ProcessKind kind) noexcept;
+
+struct ProcessPlan {
+  ProcessKind kind = ProcessKind::plant;
+  std::string name;         ///< the process name of hosts: / launch.vendors (cloud, gateway, ...)
+  std::string id;           ///< "<kind>/<name>" ("plant" etc. for the single ones): logs, status
+  std::string host;         ///< hosts: entry, else "localhost"
+  std::string vendor;       ///< launch.vendors entry, else transport.vendor
+  std::vector<int> agents;  ///< a gateway's or a cloud's agents (indices); empty otherwise
+  std::vector<SampleKind> reads;   ///< DDS topics it subscribes to
+  std::vector<SampleKind> writes;  ///< DDS topics it publishes
+  int stop_order = 0;              ///< the launcher stops lower orders first
+};
+
+struct Topology {
+  std::vector<ProcessPlan> processes;
+  /// The process of that kind and name, or null.
+  const ProcessPlan* find(ProcessKind kind, const std::string& name) const;
+};
+
+Topology plan_topology(const config::Scenario& scenario);
+
+/// One DDS match count a process waits for before step 0: for a topic it
+/// publishes, every reader of it in the topology (its own included); for a
+/// topic it subscribes to, every participant's writer (every process has a
+/// writer of every topic).
+struct MatchExpectation {
+  SampleKind topic = SampleKind::pose;
+  bool readers = true;  ///< true: readers matched by its writer; false: writers by its reader
+  int count = 0;
+};
+std::vector<MatchExpectation> expected_matches(const Topology& topology,
+                                               const ProcessPlan& process);
+
+}  // namespace smcpc::runtime

@@ -1,0 +1,162 @@
+#include "run_member.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <stdexcept>
+#include <thread>
+
+#include "smcpc/transport/factory.hpp"
+#include "stop_signal.hpp"
+
+namespace smcpc::service {
+namespace {
+
+transport::Topic topic_of(runtime::SampleKind k) {
+  return static_cast<transport::Topic>(static_cast<int>(k));
+}
+
+static_assert(static_cast<int>(transport::Topic::status) ==
+              static_cast<int>(runtime::SampleKind::status));
+
+}  // namespace
+
+RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind,
+                     const std::string& name, const char* program, bool outside_topology_ok)
+    : scenario_(scenario), topology_(runtime::plan_topology(scenario)) {
+  self_ = topology_.find(kind, name);
+  if (self_ == nullptr && outside_topology_ok) {
+    outside_.kind = kind;
+    outside_.name = name;
+    outside_.id = std::string(runtime::process_kind_name(kind)) + "/" + name;
+    outside_.vendor = scenario.transport.vendor;
+    self_ = &outside_;
+  }
+  if (self_ == nullptr) {
+    std::string known;
+    for (const auto& p : topology_.processes) {
+      if (p.kind == kind) known += (known.empty() ? "" : ", ") + p.name;
+    }
+    throw std::invalid_argument(std::string(program) + ": " + scenario.source + " has no " +
+                                runtime::process_kind_name(kind) + " named '" + name +
+                                "' (it has: " + known + ")");
+  }
+  const std::string vendor = transport::resolve_vendor(self_->vendor);
+  if (vendor == "inprocess") {
+    throw std::invalid_argument(std::string(program) +
+                                " talks to the other processes over DDS: set transport.vendor " +
+                                "(or launch.vendors." + self_->name + ") in " + scenario.source +
+                                " to fastdds or cyclonedds, or SMCPC_DDS_VENDOR");
+  }
+  dds_ = transport::make_dds_bus(vendor, transport::dds_options(scenario));
+  queued_ = std::make_unique<runtime::QueuedBus>(*dds_, scenario.agents.size());
+  status_.process = self_->id;
+  queued_->subscribe(
+      runtime::Handler<runtime::StatusSample>([this](const runtime::StatusSample& s) {
+        if (s.state != runtime::StatusSample::State::starting) ready_.insert(s.process);
+      }));
+}
+
+// The participant first: its delivery threads call into the queue.
+RunMember::~RunMember() {
+  dds_.reset();
+}
+
+bool RunMember::await_peers(const std::function<void()>& idle) {
+  using Clock = std::chrono::steady_clock;
+  if (self_ == &outside_) {
+    throw std::invalid_argument(self_->id + " is not a process of the topology of " +
+                                scenario_.source + ", so it has no peers to wait for");
+  }
+  const auto expected = runtime::expected_matches(topology_, *self_);
+  const auto start = Clock::now();
+  auto next_report = start + std::chrono::duration<double>(scenario_.launch.wait_report);
+  const auto deadline = start + std::chrono::duration<double>(scenario_.launch.start_timeout);
+  for (;;) {
+    std::string missing;
+    for (const auto& e : expected) {
+      const auto t = topic_of(e.topic);
+      const int have = e.readers ? dds_->matched_readers(t) : dds_->matched_writers(t);
+      if (have < e.count) {
+        missing +=
+            fmt::format("{}{} {} of {} matched ({} of {})", missing.empty() ? "" : "; ",
+                        e.readers ? "readers" : "writers", have, runtime::sample_kind_name(e.topic),
+                        e.count, e.readers ? "the readers in the topology" : "every process");
+      }
+    }
+    if (missing.empty()) break;
+    if (stop_requested()) return false;
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      throw std::runtime_error(fmt::format(
+          "{}: the other processes of the run did not all appear within launch.start_timeout = {} "
+          "s: {}",
+          self_->id, scenario_.launch.start_timeout, missing));
+    }
+    if (now >= next_report) {
+      spdlog::warn("{}: waiting for the other processes of the run: {}", self_->id, missing);
+      next_report = now + std::chrono::duration<double>(scenario_.launch.wait_report);
+    }
+    report(-1, runtime::StatusSample::State::starting);
+    if (idle) {
+      idle();
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  // Phase 2: everyone's "ready".
+  ready_.insert(self_->id);
+  for (;;) {
+    queued_->drain();
+    std::string missing;
+    for (const auto& p : topology_.processes) {
+      if (ready_.count(p.id) == 0) missing += (missing.empty() ? "" : ", ") + p.id;
+    }
+    if (missing.empty()) break;
+    if (stop_requested()) return false;
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      throw std::runtime_error(fmt::format(
+          "{}: not every process of the run was ready within launch.start_timeout = {} s: {}",
+          self_->id, scenario_.launch.start_timeout, missing));
+    }
+    if (now >= next_report) {
+      spdlog::warn("{}: matched; waiting for the others to be ready: {}", self_->id, missing);
+      next_report = now + std::chrono::duration<double>(scenario_.launch.wait_report);
+    }
+    if (now - last_report_ >= std::chrono::milliseconds(20)) {
+      report(-1, runtime::StatusSample::State::running, true);
+    }
+    if (idle) {
+      idle();
+    } else {
+      queued_->wait_for_arrival(std::chrono::milliseconds(2));
+    }
+  }
+  // Once more, for a peer that missed the last one while it was matching.
+  report(-1, runtime::StatusSample::State::running, true);
+  spdlog::info("{}: every peer matched and ready after {:.3f} s (over {})", self_->id,
+               std::chrono::duration<double>(Clock::now() - start).count(), dds_->vendor());
+  return true;
+}
+
+void RunMember::report(runtime::Step step, runtime::StatusSample::State state, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_report_ < std::chrono::milliseconds(200)) return;
+  last_report_ = now;
+  status_.step = step;
+  status_.state = state;
+  status_.dropped_samples = dds_->drops().total();
+  dds_->publish(status_);
+}
+
+void RunMember::flush() {
+  // A reader of another vendor whose process has already left can stay
+  // matched for a while without acknowledging: bounded, and not an error
+  // (the consumers of the last samples, the recorder first, check that
+  // they have them).
+  if (!dds_->flush(std::chrono::seconds(1))) {
+    spdlog::info("{}: not every sample was acknowledged within 1 s of the end", self_->id);
+  }
+}
+
+}  // namespace smcpc::service

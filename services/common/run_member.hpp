@@ -1,0 +1,85 @@
+#pragma once
+// How a process of a distributed run joins it: it finds itself in the
+// topology the scenario implies (runtime/topology.hpp), opens its DDS
+// participant with its own vendor (launch.vendors, else transport.vendor;
+// SMCPC_DDS_VENDOR overrides both), and before step 0 waits until every DDS
+// endpoint it exchanges samples with has matched (never a fixed sleep), so
+// that nothing it or its peers write is lost to discovery.
+//
+// The barrier has two phases. 1: this process's own writers and readers
+// have matched every peer endpoint. That is not enough: a writer can see a
+// reader matched before that reader has matched the writer, and a volatile
+// reader drops what comes from a writer it does not know yet (seen between
+// Fast DDS writers and Cyclone DDS readers). 2: so each process then says
+// "ready" on the status topic (repeated, so a lost one does not matter) and
+// waits until every process of the topology has said so; only then has
+// every reader matched every writer, and steps begin.
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+
+#include "smcpc/config/scenario.hpp"
+#include "smcpc/runtime/queued_bus.hpp"
+#include "smcpc/runtime/topology.hpp"
+#include "smcpc/transport/dds_bus.hpp"
+
+namespace smcpc::service {
+
+class RunMember {
+ public:
+  /// Throws std::invalid_argument naming `program` when the process is not
+  /// in the topology (unless `outside_topology_ok`: a device executable run
+  /// on its own in realtime, for a set of boards the topology does not
+  /// group) or its vendor is `inprocess`; std::runtime_error when the
+  /// participant cannot be created.
+  RunMember(const config::Scenario& scenario, runtime::ProcessKind kind, const std::string& name,
+            const char* program, bool outside_topology_ok = false);
+  ~RunMember();
+  RunMember(const RunMember&) = delete;
+  RunMember& operator=(const RunMember&) = delete;
+
+  /// The bus the components use (samples handed out by drain()).
+  runtime::QueuedBus& bus() { return *queued_; }
+  transport::DdsBus& dds() { return *dds_; }
+  const runtime::ProcessPlan& self() const { return *self_; }
+  const runtime::Topology& topology() const { return topology_; }
+  const std::string& vendor() const { return dds_->vendor(); }
+  const config::Scenario& scenario() const { return scenario_; }
+
+  /// The start barrier above. Logs what is still missing every
+  /// launch.wait_report seconds; false when a stop signal came first.
+  /// Throws std::runtime_error after launch.start_timeout, naming the topic
+  /// and the counts.
+  /// `idle`, when given, runs in between checks instead of a short sleep
+  /// (a device process pumps its UDP link there, so that frames of peers
+  /// that started earlier are taken and acknowledged).
+  bool await_peers(const std::function<void()>& idle = {});
+
+  /// Publishes this process's status: at most every 200 ms, and always
+  /// when `force` (start, end, failure).
+  void report(runtime::Step step, runtime::StatusSample::State state, bool force = false);
+  /// Counters the status carries.
+  void set_deadline_misses(long n) { status_.deadline_misses = static_cast<std::uint64_t>(n); }
+  void count_late_sample() { ++status_.late_samples; }
+  void set_latency(double seconds) { status_.latency_s = seconds; }
+
+  /// Before leaving: waits (bounded) until every sample written so far is
+  /// acknowledged; logs when not.
+  void flush();
+
+ private:
+  const config::Scenario& scenario_;
+  runtime::Topology topology_;
+  const runtime::ProcessPlan* self_ = nullptr;
+  runtime::ProcessPlan outside_;  // self_ when not in the topology
+  std::unique_ptr<transport::DdsBus> dds_;
+  std::unique_ptr<runtime::QueuedBus> queued_;
+  runtime::StatusSample status_;
+  std::chrono::steady_clock::time_point last_report_{};
+  std::set<std::string> ready_;  // processes that passed phase 1 (status seen)
+};
+
+}  // namespace smcpc::service

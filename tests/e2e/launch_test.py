@@ -1,0 +1,294 @@
+#!/usr/bin/env python3
+"""End-to-end tests of `smcpc launch` (ctest label e2e): real processes, real
+DDS between them, real UDP between the gateways and the plant, on loopback.
+
+usage: launch_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE DOMAIN PORT
+
+Each case uses its own DDS domain and UDP ports (ctest -j2 runs two at once)
+and, after the run, looks for processes of its own that outlived it and for
+Fast DDS shared-memory files that appeared.
+
+cases:
+  lockstep-table-VENDOR   devices example in lockstep, table model
+  lockstep-paper-VENDOR   config/paper-experiment.yaml (discrete model)
+  lockstep-30             30 agents on 3 clouds, sparse ring graph
+                          (VENDOR: fastdds, cyclonedds or mixed); each equal to
+                          `smcpc simulate` of the same scenario, byte for byte
+  realtime                T = 0.05 s, 800 steps, 3 agents: no deadline miss,
+                          the formation settles
+  sigint                  SIGINT mid-run: children gone within 5 s, exit != 0
+  kill-gateway            kill -9 of one actuator gateway: restarted, its ABS
+                          without valve frames meanwhile, the run completes
+  bad-config              refused before any process starts, with simulate's
+                          file:line:column message
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+BIN, SRC, WORK, CASE, DOMAIN, PORT = sys.argv[1:7]
+DOMAIN = int(DOMAIN)
+PORT = int(PORT)
+LAUNCH = os.path.join(BIN, "smcpc")
+TAG = f"transport.domain_id={DOMAIN}"
+
+
+def fail(message):
+    print(f"FAIL [{CASE}]: {message}", flush=True)
+    sys.exit(1)
+
+
+def shm_entries():
+    try:
+        return {e for e in os.listdir("/dev/shm")
+                if e.startswith(("fastrtps_", "sem.fastrtps_", "fast_datasharing"))}
+    except FileNotFoundError:
+        return set()
+
+
+def own_processes():
+    """pids of processes whose command line carries this case's domain."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                args = f.read().split(b"\0")
+        except OSError:
+            continue
+        if TAG.encode() in args and not any(b"launch_test.py" in a for a in args):
+            found.append(int(pid))
+    return found
+
+
+def common_sets(duration, clock="lockstep"):
+    return ["--set", f"timing.duration={duration}", "--set", f"timing.clock={clock}",
+            "--set", TAG, "--set", f"devices.plant.port={PORT}",
+            "--set", f"devices.sensor_gateway.port={PORT + 1}"]
+
+
+def vendor_sets(vendor):
+    if vendor == "mixed":
+        # cloud-b and the recorder on Cyclone DDS, everything else on Fast DDS.
+        return ["--set", "transport.vendor=fastdds",
+                "--set", "launch.vendors={cloud-b: cyclonedds, recorder: cyclonedds}"]
+    return ["--set", f"transport.vendor={vendor}"]
+
+
+def run(args, timeout, **kw):
+    return subprocess.run(args, capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def launch(config, sets, out, timeout=600):
+    started = time.monotonic()
+    p = run([LAUNCH, "launch", config, "--out", out] + sets, timeout)
+    print(f"launch exit {p.returncode} after {time.monotonic() - started:.1f} s", flush=True)
+    if p.returncode != 0:
+        print(p.stdout[-4000:], p.stderr[-4000:], sep="\n")
+    return p
+
+
+def simulate(config, sets, out):
+    p = run([LAUNCH, "simulate", config, "--out", out] + sets, 600)
+    if p.returncode != 0:
+        fail(f"simulate failed: {p.stderr[-2000:]}")
+
+
+def same_files(a, b):
+    with open(a, "rb") as f, open(b, "rb") as g:
+        return f.read() == g.read()
+
+
+def check_clean(shm_before):
+    left = own_processes()
+    if left:
+        fail(f"processes outlived the launcher: {left}")
+    new = shm_entries() - shm_before
+    if new:
+        fail(f"Fast DDS shared-memory files left: {sorted(new)}")
+
+
+def equal_to_simulate(config, sets, name):
+    out = os.path.join(WORK, name)
+    p = launch(config, sets, out)
+    if p.returncode != 0:
+        fail("launch did not complete")
+    sim = os.path.join(WORK, name + "-simulate")
+    simulate(config, sets, sim)
+    for f in ("trajectory.csv", "summary.json"):
+        if not same_files(os.path.join(out, f), os.path.join(sim, f)):
+            fail(f"{f} of the launched run differs from smcpc simulate's")
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        rows = sum(1 for _ in f) - 1
+    print(f"{name}: trajectory.csv ({rows} rows) and summary.json equal simulate's")
+    logs = os.listdir(os.path.join(out, "logs"))
+    for log in ("recorder.log", "plant.log", "sensor-gateway.log"):
+        if log not in logs:
+            fail(f"no log {log} under {out}/logs")
+    if not any(l.startswith("cloud-node_") for l in logs):
+        fail(f"no cloud-node log under {out}/logs")
+
+
+def thirty_agents(path):
+    """30 agents on 3 clouds, each with its two neighbours around a ring as
+    neighbours (sparse: 2 of 29), references on a 6 x 5 grid."""
+    lines = ["name: ring-30",
+             "timing: {sample_time: 0.2, duration: 40, clock: lockstep}",
+             "transport: {vendor: inprocess}",
+             "clouds:"]
+    names = [f"a{i:02d}" for i in range(30)]
+    for c in range(3):
+        members = ", ".join(names[c * 10:(c + 1) * 10])
+        lines.append(f"  - {{name: node{c}, intra_delay: 1, agents: [{members}]}}")
+    lines += ["links:", "  - {clouds: [node0, node1], delay: 2}",
+              "  - {clouds: [node1, node2], delay: 2}", "  - {clouds: [node0, node2], delay: 3}",
+              "agents:"]
+    for i, n in enumerate(names):
+        x, y = (i % 6) * 1.0, (i // 6) * 1.0
+        nb = ", ".join([names[(i - 1) % 30], names[(i + 1) % 30]])
+        lines += [f"  - name: {n}", "    mass: 19.5", "    inertia: 0.2",
+                  "    sensor_delay: 1", "    actuator_delay: 1",
+                  f"    initial: {{x: {x + 0.1}, y: {y - 0.1}, phi: 0.05}}",
+                  f"    reference: {{x: {{constant: {x}}}, y: {{constant: {y}}}, phi: {{constant: 0}}}}",
+                  f"    neighbors: [{nb}]"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def stats(out, name):
+    with open(os.path.join(out, "stats", name + ".json")) as f:
+        return json.load(f)
+
+
+def main():
+    os.makedirs(WORK, exist_ok=True)
+    shm_before = shm_entries()
+    example = os.path.join(SRC, "config", "devices-example.yaml")
+    paper = os.path.join(SRC, "config", "paper-experiment.yaml")
+    if CASE.startswith("lockstep-table-"):
+        vendor = CASE.rsplit("-", 1)[1]
+        equal_to_simulate(example, common_sets(40) + vendor_sets(vendor), CASE)
+    elif CASE.startswith("lockstep-paper-"):
+        vendor = CASE.rsplit("-", 1)[1]
+        equal_to_simulate(paper, common_sets(480) + vendor_sets(vendor), CASE)
+    elif CASE == "lockstep-30":
+        config = os.path.join(WORK, "ring-30.yaml")
+        thirty_agents(config)
+        equal_to_simulate(config, common_sets(40) + vendor_sets("cyclonedds"), CASE)
+    elif CASE == "realtime":
+        out = os.path.join(WORK, CASE)
+        # 800 steps: at T = 0.05 s the table's formation needs about 22 s to
+        # come within 5 cm (smcpc simulate of the same file, lockstep).
+        sets = common_sets(40, "realtime") + vendor_sets("cyclonedds") + [
+            "--set", "timing.sample_time=0.05"]
+        p = launch(example, sets, out)
+        if p.returncode != 0:
+            fail("the realtime run did not complete")
+        misses = {f[:-5]: stats(out, f[:-5]).get("deadline_misses", -1)
+                  for f in os.listdir(os.path.join(out, "stats"))}
+        print("deadline misses per process:", misses)
+        if any(m != 0 for m in misses.values()):
+            fail(f"deadline misses: {misses}")
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        print("formation:", summary["formation"])
+        for axis in ("x", "y"):
+            settle = summary["formation"][axis]["settle_coarse_s"]
+            steady = summary["formation"][axis]["steady_state_error"]
+            if settle is None or settle > 35.0 or steady > 0.02:
+                fail(f"formation {axis} did not settle within 5 cm by 35 s (at {settle} s, "
+                     f"steady-state error {steady} m)")
+    elif CASE == "sigint":
+        out = os.path.join(WORK, CASE)
+        sets = common_sets(120, "realtime") + vendor_sets("fastdds")
+        p = subprocess.Popen([LAUNCH, "launch", example, "--out", out] + sets,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 60
+        # Mid-run: once the recorder has reported progress.
+        seen = False
+        while time.monotonic() < deadline and not seen:
+            line = p.stdout.readline()
+            if not line:
+                break
+            seen = "progress step=" in line
+        if not seen:
+            p.kill()
+            fail("no progress line within 60 s")
+        children = own_processes()
+        if len(children) < 8:
+            fail(f"expected 8 children mid-run, found {len(children)}")
+        p.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+        _, err = p.communicate(timeout=30)
+        gone = None
+        while time.monotonic() - sent < 10:
+            if not own_processes():
+                gone = time.monotonic() - sent
+                break
+            time.sleep(0.05)
+        print(f"launcher exit {p.returncode}; children gone after {gone} s")
+        if gone is None or gone > 5.0:
+            fail(f"children still there 5 s after SIGINT: {own_processes()}")
+        if p.returncode == 0:
+            fail("the launcher exited 0 after SIGINT")
+        if "stopped by signal 2" not in err:
+            fail(f"no reason on stderr: {err[-1000:]}")
+    elif CASE == "kill-gateway":
+        out = os.path.join(WORK, CASE)
+        sets = common_sets(30, "realtime") + vendor_sets("cyclonedds") + [
+            "--set", "launch.restart={actuator-gateway: {policy: on-failure, retries: 2, backoff: 0.2}}"]
+        p = subprocess.Popen([LAUNCH, "launch", example, "--out", out] + sets,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        victim = None
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and victim is None:
+            line = p.stdout.readline()
+            if "progress step=" in line:
+                for pid in own_processes():
+                    with open(f"/proc/{pid}/cmdline", "rb") as f:
+                        if b"abs2" in f.read().split(b"\0"):
+                            victim = pid
+        if victim is None:
+            p.kill()
+            fail("no gateway of abs2 found mid-run")
+        os.kill(victim, signal.SIGKILL)
+        print(f"killed actuator-gateway/abs2 (pid {victim})")
+        outs, err = p.communicate(timeout=120)
+        print(outs[-1500:], err[-1500:], sep="\n")
+        if p.returncode != 0:
+            fail(f"the run did not complete after the restart (exit {p.returncode})")
+        if "actuator-gateway/abs2 was restarted 1 time(s)" not in outs + err:
+            fail("the launcher did not say that it restarted the gateway")
+        missing = stats(out, "plant")["missing_steps"]
+        print("plant: periods without a valve frame:", missing)
+        if missing["abs2"] < 1 or missing["abs1"] != 0 or missing["abs3"] != 0:
+            fail(f"expected missing valve frames for abs2 only: {missing}")
+    elif CASE == "bad-config":
+        bad = os.path.join(WORK, "bad.yaml")
+        with open(example) as f:
+            text = f.read()
+        with open(bad, "w") as f:
+            f.write(text.replace("sample_time: 0.2", "sample_time: -0.2"))
+        out = os.path.join(WORK, CASE)
+        l = run([LAUNCH, "launch", bad, "--out", out], 60)
+        s = run([LAUNCH, "simulate", bad, "--out", out], 60)
+        print(l.stderr)
+        if l.returncode != 2:
+            fail(f"launch exit {l.returncode}, expected 2")
+        if f"{bad}:" not in l.stderr or "sample_time" not in l.stderr:
+            fail("no file:line:column message")
+        if l.stderr.replace("smcpc launch", "smcpc") != s.stderr.replace("smcpc simulate", "smcpc"):
+            fail(f"launch and simulate report differently:\n{l.stderr}\n{s.stderr}")
+        if os.path.exists(os.path.join(out, "logs")):
+            fail("launch started something (logs/ exists) for a bad configuration")
+    else:
+        fail("unknown case")
+    check_clean(shm_before)
+    print(f"PASS [{CASE}]")
+
+
+main()
