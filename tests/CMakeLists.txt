@@ -4,6 +4,7 @@ add_subdirectory(support)
 
 # Unit tests (label `unit`), next to each library's subject.
 add_subdirectory(unit/control)
+add_subdirectory(unit/runtime)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/config/CMakeLists.txt)
   add_subdirectory(unit/config)
 endif()
