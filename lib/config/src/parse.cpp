@@ -28,8 +28,8 @@ constexpr std::string_view kVendors[] = {"inprocess", "fastdds", "cyclonedds"};
 constexpr std::string_view kCloudKeys[] = {"name", "intra_delay", "agents"};
 constexpr std::string_view kLinkKeys[] = {"clouds", "delay"};
 constexpr std::string_view kControllerKeys[] = {
-    "q",      "c",        "eps",        "zeta",        "horizon",   "W_neighbor",
-    "W_self", "observer", "prediction", "cooperation", "saturation"};
+    "q",      "c",        "eps",        "zeta",        "horizon",    "W_neighbor",
+    "W_self", "observer", "prediction", "cooperation", "saturation", "neighbor_timeout"};
 constexpr std::string_view kHorizonKeys[] = {"Nu", "Ny"};
 constexpr std::string_view kObserverKeys[] = {"kind", "process_noise", "measurement_noise",
                                               "poles"};
@@ -391,6 +391,9 @@ class Parser {
     }
     if (const Cursor* c = m->find("saturation")) {
       into.saturation = r_.boolean(*c).value_or(into.saturation);
+    }
+    if (const Cursor* c = m->find("neighbor_timeout")) {
+      into.neighbor_timeout = r_.integer(*c, 1, 1000000).value_or(into.neighbor_timeout);
     }
   }
 

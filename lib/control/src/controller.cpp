@@ -49,7 +49,8 @@ AgentController::AgentController(ControllerSpec spec) : spec_(std::move(spec)) {
 
   // Eq. 40 (corrected): Phi = I_C H_Y M; Gamma = sum_j Phi' W_j Phi + I (x) W_i.
   H_Y_own_ = pred_.H_Y.bottomRows(3 * sh.Ny);
-  const MatrixX Phi = H_Y_own_ * M_;
+  Phi_ = H_Y_own_ * M_;
+  const MatrixX& Phi = Phi_;
   MatrixX Gamma = repeat(spec_.W_self, nu).asDiagonal();
   for (const auto& n : spec_.neighbors) {
     Gamma += Phi.transpose() * repeat(n.W, sh.Ny).asDiagonal() * Phi;
@@ -157,7 +158,13 @@ StepStatus AgentController::step(long k, const Vector3& y,
   StepStatus status = StepStatus::ok;
   if (spec_.cooperation && !spec_.neighbors.empty()) {
     bool all_present = nbr.size() == spec_.neighbors.size();
-    for (size_t j = 0; all_present && j < nbr.size(); ++j) all_present = nbr[j].present;
+    bool any_silent = false;
+    silent_.assign(nbr.size(), false);
+    for (size_t j = 0; all_present && j < nbr.size(); ++j) {
+      all_present = nbr[j].present || nbr[j].silent;
+      silent_[j] = nbr[j].silent;
+      any_silent = any_silent || nbr[j].silent;
+    }
     if (!all_present) {
       status = StepStatus::cooperation_waiting;
     } else {
@@ -176,6 +183,7 @@ StepStatus AgentController::step(long k, const Vector3& y,
       acc_.setZero();
       for (size_t j = 0; j < nbr.size() && status == StepStatus::ok; ++j) {
         const NeighborPrediction& p = nbr[j];
+        if (p.silent) continue;  // W_ij = 0
         const NeighborSpec& ns = spec_.neighbors[j];
         for (int b = 0; b < sh.Ny; ++b) {
           const long step_of_row = k + sh.a + (sh.Ny - b);
@@ -193,9 +201,13 @@ StepStatus AgentController::step(long k, const Vector3& y,
           }
         }
       }
-      if (status == StepStatus::ok) {
+      if (status == StepStatus::ok && !any_silent) {
         c_hat_.noalias() = K_ * acc_;           // eq. 40
         u_hat_.noalias() += coop_gain_ * acc_;  // eq. 37: U-hat = gamma + M C-hat
+      } else if (status == StepStatus::ok) {
+        const CoopGains& without = gains_without(silent_);
+        c_hat_.noalias() = without.K * acc_;
+        u_hat_.noalias() += without.coop_gain * acc_;
       }
     }
   }
@@ -215,6 +227,24 @@ StepStatus AgentController::step(long k, const Vector3& y,
   for (int b = tau - 1; b > 0; --b) u_past_.segment<3>(3 * b) = u_past_.segment<3>(3 * (b - 1));
   if (tau > 0) u_past_.head<3>() = u_new;
   return status;
+}
+
+const AgentController::CoopGains& AgentController::gains_without(const std::vector<bool>& silent) {
+  for (const auto& [key, gains] : dropped_gains_) {
+    if (key == silent) return gains;
+  }
+  // Eq. 40's Gamma over the neighbours still in: W_ij = 0 for the others.
+  const PredictorShape& sh = spec_.shape;
+  MatrixX Gamma = repeat(spec_.W_self, sh.input_blocks()).asDiagonal();
+  for (std::size_t j = 0; j < spec_.neighbors.size(); ++j) {
+    if (j < silent.size() && silent[j]) continue;
+    Gamma += Phi_.transpose() * repeat(spec_.neighbors[j].W, sh.Ny).asDiagonal() * Phi_;
+  }
+  CoopGains g;
+  g.K = Gamma.inverse() * Phi_.transpose();
+  g.coop_gain = M_ * g.K;
+  dropped_gains_.emplace_back(silent, std::move(g));
+  return dropped_gains_.back().second;
 }
 
 void AgentController::apply_force_box(long /*k*/, const Vector3& y) {

@@ -237,3 +237,52 @@ TEST(Controller, RejectsInconsistentGains) {
 
 }  // namespace
 }  // namespace smcpc::control
+
+namespace smcpc::control {
+namespace {
+
+// A neighbour that dropped out (silent) counts with W_ij = 0: the result is
+// that of a controller configured without it, fed the same other neighbours.
+TEST(Cooperation, SilentNeighbourIsTheControllerWithoutIt) {
+  for (const PredictorShape sh : {PredictorShape{1, 1, 2, 3, 3}, PredictorShape{2, 1, 4, 6, 2}}) {
+    std::mt19937 rng(7);
+    const ControllerSpec spec = make_spec(sh, 3, rng);
+    ControllerSpec without = spec;
+    without.neighbors.erase(without.neighbors.begin() + 1);
+    AgentController all(spec);
+    AgentController reduced(without);
+    const Vector6 x_prev = random_matrix(rng, 6, 1, 0.5);
+    const VectorX u_past = random_matrix(rng, 3 * sh.tau(), 1, 0.2);
+    const Vector3 y = x_prev.head<3>();
+    const long k = 40;
+    std::vector<VectorX> rows;
+    for (int j = 0; j < 3; ++j) rows.push_back(random_matrix(rng, 3 * (sh.Ny + 4), 1, 1.0));
+    std::vector<NeighborPrediction> nbr;
+    for (int j = 0; j < 3; ++j) {
+      nbr.push_back({true, k + sh.a - 1, sh.Ny + 4, rows[static_cast<size_t>(j)].data()});
+    }
+    std::vector<NeighborPrediction> nbr_reduced{nbr[0], nbr[2]};
+    nbr[1].silent = true;
+    nbr[1].present = false;  // silent from the start: never heard of
+    nbr[1].data = nullptr;
+    all.set_state(x_prev, u_past);
+    reduced.set_state(x_prev, u_past);
+    ASSERT_EQ(all.step(k, y, nbr), StepStatus::ok);
+    ASSERT_EQ(reduced.step(k, y, nbr_reduced), StepStatus::ok);
+    EXPECT_TRUE(near_relative(all.cooperative_term(), reduced.cooperative_term(), 1e-12));
+    EXPECT_TRUE(near_relative(all.u_hat(), reduced.u_hat(), 1e-12));
+    EXPECT_GT(all.cooperative_term().norm(), 0.0);  // the other two still cooperate
+
+    // Back in: the full controller's own result again (as a fresh one gives).
+    AgentController fresh(spec);
+    fresh.set_state(x_prev, u_past);
+    all.set_state(x_prev, u_past);
+    nbr[1] = {true, k + sh.a - 1, sh.Ny + 4, rows[1].data()};
+    ASSERT_EQ(all.step(k, y, nbr), StepStatus::ok);
+    ASSERT_EQ(fresh.step(k, y, nbr), StepStatus::ok);
+    EXPECT_EQ(all.u_hat(), fresh.u_hat());
+  }
+}
+
+}  // namespace
+}  // namespace smcpc::control

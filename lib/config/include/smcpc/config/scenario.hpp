@@ -93,6 +93,10 @@ struct ControllerConfig {
   bool prediction = true;   ///< false: plain SMC on the stale measurement (baseline)
   bool cooperation = true;  ///< false: C-hat = 0
   bool saturation = false;  ///< clamp to the body-frame force box
+  /// [steps] >= 1: a neighbour whose newest prediction is this many steps
+  /// older than the one due drops out of the cooperative term (W_ij = 0)
+  /// until it speaks again. Only realtime loses samples; lockstep never.
+  int neighbor_timeout = 5;
 };
 
 struct Pose {

@@ -69,6 +69,10 @@ struct NeighborPrediction {
   long first_step = 0;
   int rows = 0;
   const double* data = nullptr;
+  /// Dropped out of the cooperative term (silent for too long, runtime's
+  /// call): W_ij = 0 for it, as the paper's remark on single-agent stability
+  /// allows; the other neighbours keep cooperating (Gamma without it).
+  bool silent = false;
 };
 
 enum class StepStatus {
@@ -132,6 +136,16 @@ class AgentController {
   MatrixX coop_gain_;  // M Gamma^-1 Phi': U-hat += coop_gain (sum_j W_j r_j)
   MatrixX K_;          // Gamma^-1 Phi': C-hat = K (sum_j W_j r_j)
   MatrixX H_Y_own_;    // the rows of H_Y that I_C keeps
+  MatrixX Phi_;        // I_C H_Y M (eq. 40)
+  // Gamma^-1 Phi' and M Gamma^-1 Phi' for a set of neighbours that dropped
+  // out (key: silent flags), made on first use.
+  struct CoopGains {
+    MatrixX K;
+    MatrixX coop_gain;
+  };
+  std::vector<std::pair<std::vector<bool>, CoopGains>> dropped_gains_;
+  const CoopGains& gains_without(const std::vector<bool>& silent);
+  std::vector<bool> silent_;
   SatMode sat_mode_ = SatMode::nominal;
 
   // State.

@@ -23,8 +23,9 @@ struct AgentPlan {
   int index = 0;
   int paper_cbar = 0;  ///< what eq. 26 gives; controller.shape.cbar may be larger
   std::string name;
-  int a = 0;  ///< real actuator delay [steps]
-  int s = 0;  ///< real sensor delay [steps]
+  int a = 0;                 ///< real actuator delay [steps]
+  int s = 0;                 ///< real sensor delay [steps]
+  int neighbor_timeout = 5;  ///< controller.neighbor_timeout [steps]
   std::vector<NeighborLinkPlan> neighbors;
   control::ControllerSpec controller;
   control::AbsModel plant;
