@@ -134,12 +134,15 @@ int run(const service::DaemonArgs& args) {
           ideal->on_command(c);
         }
       }));
-  // Poses: the valves' allocation needs the attitude; and in lockstep step k
-  // waits for the pose of k, so that no frame reaches a board before the
-  // plant has advanced the step before it (a board keeps only its newest).
-  member.bus().subscribe(runtime::Handler<runtime::PoseSample>([&](const runtime::PoseSample& p) {
-    if (valves) valves->on_pose(p);
-  }));
+  // Poses: the valves' allocation needs the attitude, so with plant.model
+  // table step k also waits for the pose of k in lockstep; that also keeps
+  // a frame from reaching a board (which keeps only its newest) before the
+  // plant has advanced the step before it. The ideal board (discrete) keeps
+  // a frame per step, so its gateway runs ahead by the loop's delays.
+  if (valves) {
+    member.bus().subscribe(runtime::Handler<runtime::PoseSample>(
+        [&](const runtime::PoseSample& p) { valves->on_pose(p); }));
+  }
   devices::FrameLinkOptions link_options;
   link_options.name = "actuator_gateway.link";
   for (const auto& a : agents) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
@@ -173,7 +176,7 @@ int run(const service::DaemonArgs& args) {
   if ((lockstep || args.await_peers) && !member.await_peers()) return 0;
 
   // Lockstep: step k needs each agent's command for step k (computed a_i
-  // steps before; none before a_i) and its pose of k (see above).
+  // steps before; none before a_i) and, table, its pose of k (see above).
   std::vector<service::Need> needs;
   auto needs_at = [&](runtime::Step k) {
     needs.clear();
@@ -181,7 +184,7 @@ int run(const service::DaemonArgs& args) {
       const auto id = static_cast<runtime::AgentId>(a.agent);
       const int delay = scenario->agents[static_cast<std::size_t>(a.agent)].actuator_delay;
       if (k - delay >= 0) needs.push_back({runtime::SampleKind::command, id, k});
-      needs.push_back({runtime::SampleKind::pose, id, k});
+      if (table) needs.push_back({runtime::SampleKind::pose, id, k});
     }
   };
   service::StepClock clock(scenario->timing.sample_time, 0.25, args.epoch, args.seconds);

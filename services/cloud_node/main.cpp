@@ -18,6 +18,7 @@
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "link_latency.hpp"
 #include "lockstep_wait.hpp"
 #include "run_member.hpp"
 #include "scenario_loading.hpp"
@@ -89,6 +90,38 @@ int run(const service::DaemonArgs& args) {
   const long steps = scenario->timing.steps();
   std::optional<service::StepClock> clock;
   if (!lockstep) clock.emplace(scenario->timing.sample_time, 0.75, args.epoch, args.seconds);
+  // Realtime: the latency of every link into this node against its budget
+  // (link_latency.hpp). Senders tick at T/2 (sensor gateway) and 3T/4
+  // (cloud nodes); this node releases at 3T/4 of step j + delay.
+  service::LinkLatency latency;
+  if (clock) {
+    const double T = scenario->timing.sample_time;
+    auto seconds = [](auto d) { return std::chrono::duration<double>(d).count(); };
+    member.bus().subscribe(
+        runtime::Handler<runtime::PoseSample>([&, T](const runtime::PoseSample& p) {
+          for (const auto& h : hosted) {
+            if (static_cast<runtime::AgentId>(h.plan.index) != p.agent) continue;
+            const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.5));
+            if (latency.add("pose " + h.plan.name + " <- sensor-gateway", sent,
+                            (h.plan.s + 0.25) * T)) {
+              member.count_late_sample();
+            }
+          }
+        }));
+    member.bus().subscribe(
+        runtime::Handler<runtime::PredictionSample>([&, T](const runtime::PredictionSample& p) {
+          for (const auto& h : hosted) {
+            for (const auto& n : h.plan.neighbors) {
+              if (static_cast<runtime::AgentId>(n.agent) != p.agent) continue;
+              const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.75));
+              const auto& from = scenario->agents[static_cast<std::size_t>(n.agent)].name;
+              if (latency.add("prediction " + h.plan.name + " <- " + from, sent, n.delay * T)) {
+                member.count_late_sample();
+              }
+            }
+          }
+        }));
+  }
   std::string reason = "the scenario ended";
   long done = 0;
   const auto started = std::chrono::steady_clock::now();
@@ -129,7 +162,10 @@ int run(const service::DaemonArgs& args) {
       }
     }
     ++done;
-    if (clock) member.set_deadline_misses(clock->deadline_misses());
+    if (clock) {
+      member.set_deadline_misses(clock->deadline_misses());
+      member.set_latency(latency.newest());
+    }
     member.report(k, runtime::StatusSample::State::running);
   }
   member.report(done - 1, runtime::StatusSample::State::stopping, true);
@@ -144,6 +180,8 @@ int run(const service::DaemonArgs& args) {
     service::write_json_stats(*args.stats, kProgram, done, reason, [&](runtime::JsonWriter& json) {
       json.field("vendor", member.vendor());
       json.field("deadline_misses", clock ? clock->deadline_misses() : 0L);
+      json.field("late_samples", latency.late());
+      latency.write(json);
       json.field("dropped_samples", static_cast<long>(member.dds().drops().total()));
       json.key("agents").begin_object();
       for (const auto& h : hosted) {

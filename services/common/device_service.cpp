@@ -47,9 +47,9 @@ StepClock::Clock::time_point steady_epoch(std::optional<double> epoch_s) {
 StepClock::StepClock(double period_s, double offset_fraction, std::optional<double> epoch_s,
                      std::optional<double> run_for_s)
     : period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s))),
-      epoch_(steady_epoch(epoch_s) +
-             std::chrono::duration_cast<Clock::duration>(
-                 std::chrono::duration<double>(period_s * offset_fraction))) {
+      base_(steady_epoch(epoch_s)),
+      epoch_(base_ + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(period_s * offset_fraction))) {
   if (run_for_s) {
     end_ = Clock::now() +
            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*run_for_s));

@@ -55,6 +55,12 @@ class StepClock {
   /// The same over any input: `wait(d)` waits for input at most d (0: takes
   /// what is queued).
   bool wait_for_step(runtime::Step k, const std::function<void(Clock::duration)>& wait);
+  /// When step k begins at offset fraction `offset` of the period (another
+  /// process's tick of step k), on this clock.
+  Clock::time_point tick(runtime::Step k, double offset) const {
+    return base_ + period_ * k + std::chrono::duration_cast<Clock::duration>(period_ * offset);
+  }
+  Clock::duration period() const { return period_; }
   /// Steps that began more than T/2 after they were due.
   long deadline_misses() const { return misses_; }
   /// Why the last wait_for_step() returned false ("signal 15", "--seconds").
@@ -62,7 +68,8 @@ class StepClock {
 
  private:
   Clock::duration period_;
-  Clock::time_point epoch_;
+  Clock::time_point base_;   // step 0 at offset 0
+  Clock::time_point epoch_;  // step 0 at this clock's offset
   std::optional<Clock::time_point> end_;
   std::string reason_;
   long misses_ = 0;

@@ -22,6 +22,7 @@
 #include "run_member.hpp"
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
+#include "smcpc/runtime/deferred_truth.hpp"
 #include "smcpc/runtime/discrete_plant_core.hpp"
 #include "smcpc/runtime/table_plant_core.hpp"
 #include "stop_signal.hpp"
@@ -112,7 +113,11 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
   auto socket =
       devices::UdpSocket::bind(scenario->devices.plant.host, scenario->devices.plant.port);
   service::RunMember member(*scenario, runtime::ProcessKind::plant, "plant", kProgram);
-  typename Model::Core plant(*scenario, member.bus(), Model::options(lockstep));
+  // The truth of step k - 1 goes out after the pose frames of step k: the
+  // frames are the loop's critical path, a DDS write is not cheap (Fast DDS:
+  // tens of microseconds each), and the recorder is not waited for.
+  runtime::DeferredTruth truth(member.bus());
+  typename Model::Core plant(*scenario, truth, Model::options(lockstep));
   std::vector<std::uint16_t> agents;
   for (std::size_t i = 0; i < scenario->agents.size(); ++i)
     agents.push_back(static_cast<std::uint16_t>(i));
@@ -176,9 +181,11 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
     }
     if (k == steps) break;
     for (const auto& f : plant.capture(k)) link.send(f, sensor);
+    truth.flush();
     member.set_deadline_misses(clock.deadline_misses());
     member.report(k - 1, runtime::StatusSample::State::running);
   }
+  truth.flush();
   service::settle_link(link, lockstep);
   member.report(advanced - 1, runtime::StatusSample::State::stopping, true);
   member.flush();

@@ -193,6 +193,15 @@ def main():
         print("deadline misses per process:", misses)
         if any(m != 0 for m in misses.values()):
             fail(f"deadline misses: {misses}")
+        for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
+            links = stats(out, node)["links"]
+            print(node, {k: (round(v["max_ms"], 2), v["budget_ms"]) for k, v in links.items()})
+            expected = 6 if node.endswith("a") else 3  # its agents' poses and neighbour links
+            if len(links) != expected:
+                fail(f"{node} measured {len(links)} links, expected {expected}: {sorted(links)}")
+            for name, l in links.items():
+                if l["samples"] < 700 or l["late"] != 0 or not 0 < l["max_ms"] < l["budget_ms"]:
+                    fail(f"{node} link {name}: {l}")
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         print("formation:", summary["formation"])

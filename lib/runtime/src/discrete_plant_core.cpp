@@ -30,7 +30,14 @@ DiscretePlantCore::DiscretePlantCore(const config::Scenario& sc, Bus& bus,
   }
   const std::vector<AgentPlan> plans = plan_agents(sc);
   bodies_.reserve(plans.size());
-  for (const auto& p : plans) bodies_.push_back(Body{p.name, DiscreteBody(p), false, {}, {}});
+  const auto slots = static_cast<std::size_t>(options_.max_steps_ahead);
+  for (const auto& p : plans) {
+    bodies_.push_back(Body{p.name,
+                           DiscreteBody(p),
+                           std::vector<devices::WrenchFrame>(slots),
+                           std::vector<bool>(slots, false),
+                           {}});
+  }
   frames_.resize(bodies_.size());
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     frames_[i].header.agent = static_cast<std::uint16_t>(i);
@@ -66,20 +73,23 @@ WrenchVerdict DiscretePlantCore::apply(const devices::WrenchFrame& f) noexcept {
   if (f.header.step > last_advanced_ + options_.max_steps_ahead) {
     return verdict(WrenchVerdict::too_early);
   }
-  // The newest frame only (the later of equal steps), as TablePlantCore's boards.
-  if (b.has_frame && f.header.step < b.frame.header.step) return verdict(WrenchVerdict::late);
-  b.frame = f;
-  b.has_frame = true;
+  // Steps last+1 .. last+max_steps_ahead map to distinct slots.
+  const auto slot = static_cast<std::size_t>(f.header.step % options_.max_steps_ahead);
+  b.slots[slot] = f;
+  b.filled[slot] = true;
   return verdict(WrenchVerdict::applied);
 }
 
 void DiscretePlantCore::advance(Step k) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     Body& b = bodies_[i];
-    const bool input = b.has_frame && b.frame.header.step == k;
+    const auto slot = static_cast<std::size_t>(
+        ((k % options_.max_steps_ahead) + options_.max_steps_ahead) % options_.max_steps_ahead);
+    const bool input = b.filled[slot] && b.slots[slot].header.step == k;
+    const devices::WrenchFrame& f = b.slots[slot];
     const control::Vector3 u =
-        input ? control::Vector3(b.frame.fx, b.frame.fy, b.frame.torque) : control::Vector3::Zero();
-    if (input || (b.has_frame && b.frame.header.step < k)) b.has_frame = false;
+        input ? control::Vector3(f.fx, f.fy, f.torque) : control::Vector3::Zero();
+    if (b.filled[slot] && f.header.step <= k) b.filled[slot] = false;
     if (!input) {
       ++b.counters.missing_steps;
       device_logger(kLogger)->debug("agent='{}' step={} no wrench frame: zero input", b.name, k);

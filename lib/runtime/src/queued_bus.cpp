@@ -57,9 +57,10 @@ void QueuedBus::subscribe(Handler<StatusSample> h) {
 }
 
 void QueuedBus::enqueue(Sample s) {
+  const auto now = std::chrono::steady_clock::now();
   {
     const std::lock_guard lock(mutex_);
-    queue_.push_back(std::move(s));
+    queue_.emplace_back(std::move(s), now);
   }
   arrived_.notify_all();
 }
@@ -71,7 +72,8 @@ std::size_t QueuedBus::drain() {
     std::swap(taken_, queue_);
     woken_ = false;
   }
-  for (const Sample& s : taken_) {
+  for (const auto& [s, at] : taken_) {
+    arrival_ = at;
     std::visit(
         [this](const auto& sample) {
           using T = std::decay_t<decltype(sample)>;

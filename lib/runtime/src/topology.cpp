@@ -54,9 +54,10 @@ Topology plan_topology(const config::Scenario& s) {
   };
   add(ProcessKind::plant, "plant", {}, {}, {SampleKind::truth}, 0);
   add(ProcessKind::sensor_gateway, "sensor-gateway", {}, {}, {SampleKind::pose}, 0);
-  // Commands; and poses: the attitude for the valves' allocation, and in
-  // lockstep the pace of the plant (actuator_gateway/main.cpp).
-  const std::vector<SampleKind> gateway_reads{SampleKind::command, SampleKind::pose};
+  // Commands; and, table, poses: the attitude for the valves' allocation
+  // and in lockstep the pace of the plant (actuator_gateway/main.cpp).
+  std::vector<SampleKind> gateway_reads{SampleKind::command};
+  if (s.plant.model == config::PlantModel::table) gateway_reads.push_back(SampleKind::pose);
   if (s.devices.actuator_gateways.empty()) {
     for (std::size_t i = 0; i < s.agents.size(); ++i) {
       add(ProcessKind::actuator_gateway, s.agents[i].name, {static_cast<int>(i)}, gateway_reads, {},

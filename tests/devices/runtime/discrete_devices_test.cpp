@@ -154,7 +154,7 @@ TEST(DiscretePlantCore, CapturesAndAdvancesAsDiscretePlantBitForBit) {
   EXPECT_NE(plant.state(0)[3], 0.0);
 }
 
-TEST(DiscretePlantCore, KeepsTheNewestFrameAndRefusesLateAndTooEarlyOnes) {
+TEST(DiscretePlantCore, KeepsAFramePerStepAndRefusesLateAndTooEarlyOnes) {
   const auto sc = config::load_scenario(kExperiment);
   transport::InProcessBus bus;
   Tap tap(bus);
@@ -171,25 +171,32 @@ TEST(DiscretePlantCore, KeepsTheNewestFrameAndRefusesLateAndTooEarlyOnes) {
   EXPECT_EQ(plant.apply(wrench(0, 64, 1.0)), WrenchVerdict::too_early);
   EXPECT_EQ(plant.apply(wrench(0, std::numeric_limits<Step>::max(), 1.0)),
             WrenchVerdict::too_early);
-  EXPECT_EQ(plant.apply(wrench(0, 0, 2.0)), WrenchVerdict::late) << "older than the one kept";
+  EXPECT_EQ(plant.apply(wrench(0, 0, 2.0)), WrenchVerdict::applied) << "each step its own frame";
   EXPECT_EQ(plant.apply(wrench(1, 0, 2.0)), WrenchVerdict::applied);
   EXPECT_EQ(plant.apply(wrench(1, 0, 3.0)), WrenchVerdict::applied) << "the later of equal steps";
 
   plant.advance(0);
   ASSERT_EQ(tap.truth.size(), 3u);
-  EXPECT_EQ(tap.truth[0].input[0], 0.0) << "agent 0's frame is for step 63";
+  EXPECT_EQ(tap.truth[0].input[0], 2.0) << "agent 0's frame for step 0 (step 63's waits)";
   EXPECT_EQ(tap.truth[1].input[0], 3.0);
   EXPECT_EQ(tap.truth[2].input[0], 0.0);
-  EXPECT_EQ(plant.counters(0).missing_steps, 1u);
+  EXPECT_EQ(plant.counters(0).missing_steps, 0u);
   EXPECT_EQ(plant.counters(1).missing_steps, 0u);
   EXPECT_EQ(plant.counters(2).missing_steps, 1u);
   EXPECT_EQ(plant.apply(wrench(1, 0, 1.0)), WrenchVerdict::late) << "step 0 is advanced";
   EXPECT_EQ(plant.apply(wrench(1, 64, 1.0)), WrenchVerdict::applied) << "the window moved";
   EXPECT_EQ(plant.apply(wrench(1, 65, 1.0)), WrenchVerdict::too_early);
 
+  // Step 63's frame is still there when its step comes.
+  for (Step k = 1; k < 63; ++k) plant.advance(k);
+  tap.truth.clear();
+  plant.advance(63);
+  EXPECT_EQ(tap.truth[0].input[0], 1.0);
+  EXPECT_EQ(plant.counters(0).missing_steps, 62u);
+
   const auto& c = plant.counters(0);
-  EXPECT_EQ(c.frames[static_cast<std::size_t>(WrenchVerdict::applied)], 1u);
-  EXPECT_EQ(c.frames[static_cast<std::size_t>(WrenchVerdict::late)], 2u);
+  EXPECT_EQ(c.frames[static_cast<std::size_t>(WrenchVerdict::applied)], 2u);
+  EXPECT_EQ(c.frames[static_cast<std::size_t>(WrenchVerdict::late)], 1u);
   EXPECT_EQ(c.frames[static_cast<std::size_t>(WrenchVerdict::too_early)], 2u);
   EXPECT_THROW(DiscretePlantCore(sc, bus, DiscretePlantOptions{0}), std::invalid_argument);
 }

@@ -56,7 +56,11 @@ TEST(Topology, EachProcessWaitsForEveryReaderOfWhatItWritesAndEveryWriter) {
   EXPECT_EQ(expected(cloud, SampleKind::command, true), 3);     // the three gateways
   EXPECT_EQ(expected(cloud, SampleKind::pose, false), n);
   const auto sensor = expected_matches(t, *t.find(ProcessKind::sensor_gateway, "sensor-gateway"));
-  EXPECT_EQ(expected(sensor, SampleKind::pose, true), 5);  // 2 cloud nodes + 3 gateways
+  EXPECT_EQ(expected(sensor, SampleKind::pose, true), 2);  // the cloud nodes (discrete)
+  const auto table = plan_topology(paper({"plant.model=table"}));
+  const auto sensor_table =
+      expected_matches(table, *table.find(ProcessKind::sensor_gateway, "sensor-gateway"));
+  EXPECT_EQ(expected(sensor_table, SampleKind::pose, true), 5);  // + the gateways' attitude
 }
 
 TEST(Topology, HostsVendorsAndGatewayGroupsComeFromTheFile) {

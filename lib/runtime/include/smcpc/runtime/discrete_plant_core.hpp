@@ -21,11 +21,10 @@
 // Input. At advance(k) an agent's u(k) is its wrench frame for step k,
 // bit for bit; with none (late, lost, or never sent) u(k) = 0, as
 // DiscretePlant without an actuation for k, and the step is counted as
-// missing. An agent keeps only its newest frame (the largest step, the later
-// of equal ones): one for a later step waits for that step; one for a step
-// already advanced, or older than the frame kept, is late; one more than
-// max_steps_ahead after the last step advanced is too early (kept, it would
-// make every real frame after it look late).
+// missing. An agent keeps one frame per step still to come (the later of
+// two for the same step): each waits for its step, so a gateway may run
+// ahead of the plant. One for a step already advanced is late; one more
+// than max_steps_ahead after the last step advanced is too early.
 //
 // capture() and apply() neither throw nor allocate; advance() publishes on
 // the bus and allocates nothing itself.
@@ -98,8 +97,11 @@ class DiscretePlantCore {
   struct Body {
     std::string name;
     DiscreteBody body;
-    bool has_frame = false;
-    devices::WrenchFrame frame;  // the newest applicable one
+    // One slot per step ahead (step % slots): the ideal board executes each
+    // step's own frame, so a gateway may run ahead of the plant (lockstep
+    // pipelines the loop through its delays).
+    std::vector<devices::WrenchFrame> slots;
+    std::vector<bool> filled;
     DiscretePlantCounters counters;
   };
 

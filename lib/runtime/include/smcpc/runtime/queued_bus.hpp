@@ -53,6 +53,10 @@ class QueuedBus final : public Bus {
   /// Wakes a wait_for_arrival() (a stop request, for instance).
   void wake();
 
+  /// During drain(): when the sample being handed out arrived (its
+  /// middleware delivered it), for measuring link latency.
+  std::chrono::steady_clock::time_point arrival_time() const noexcept { return arrival_; }
+
   /// The newest step drained of `kind` about `agent`; -1 before any (and
   /// for agents beyond the scenario's, or status samples).
   Step newest(SampleKind kind, AgentId agent) const noexcept;
@@ -67,8 +71,10 @@ class QueuedBus final : public Bus {
   Bus& inner_;
   std::mutex mutex_;
   std::condition_variable arrived_;
-  std::vector<Sample> queue_;
-  std::vector<Sample> taken_;  // drained batch; reused
+  using Arrival = std::pair<Sample, std::chrono::steady_clock::time_point>;
+  std::vector<Arrival> queue_;
+  std::vector<Arrival> taken_;  // drained batch; reused
+  std::chrono::steady_clock::time_point arrival_{};
   bool woken_ = false;
   std::tuple<std::vector<Handler<PoseSample>>, std::vector<Handler<PredictionSample>>,
              std::vector<Handler<CommandSample>>, std::vector<Handler<ActuationSample>>,
