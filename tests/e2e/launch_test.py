@@ -11,6 +11,8 @@ Fast DDS shared-memory files that appeared.
 cases:
   lockstep-table-VENDOR   devices example in lockstep, table model
   lockstep-paper-VENDOR   config/paper-experiment.yaml (discrete model)
+  two-hosts               hosts: places cloud-b on a second host; a launcher
+                          per host (--host), both on this machine
   lockstep-30             30 agents on 3 clouds, sparse ring graph
                           (VENDOR: fastdds, cyclonedds or mixed); each equal to
                           `smcpc simulate` of the same scenario, byte for byte
@@ -175,6 +177,26 @@ def main():
     elif CASE.startswith("lockstep-paper-"):
         vendor = CASE.rsplit("-", 1)[1]
         equal_to_simulate(paper, common_sets(480) + vendor_sets(vendor), CASE)
+    elif CASE == "two-hosts":
+        # hosts: puts cloud-b on "second"; one launcher per host, both here.
+        out = os.path.join(WORK, CASE)
+        sets = common_sets(40) + vendor_sets("cyclonedds") + ["--set", "hosts={cloud-b: second}"]
+        second = subprocess.Popen([LAUNCH, "launch", example, "--out", out + "-second",
+                                   "--host", "second"] + sets,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        first = launch(example, sets, out)
+        s_out, s_err = second.communicate(timeout=300)
+        print("second host:", s_err[-600:])
+        if first.returncode != 0 or second.returncode != 0:
+            fail(f"exit codes {first.returncode} (localhost), {second.returncode} (second)")
+        if "started 1 processes" not in s_out + s_err or "started 7 processes" not in (
+                first.stdout + first.stderr):
+            fail("the processes were not split 7 / 1 between the hosts")
+        sim = os.path.join(WORK, CASE + "-simulate")
+        simulate(example, sets, sim)
+        if not same_files(os.path.join(out, "trajectory.csv"), os.path.join(sim, "trajectory.csv")):
+            fail("the two-host run differs from smcpc simulate")
+        print("two hosts: 7 + 1 processes, trajectory.csv equal to simulate's")
     elif CASE == "lockstep-30":
         config = os.path.join(WORK, "ring-30.yaml")
         thirty_agents(config)
