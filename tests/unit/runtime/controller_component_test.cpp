@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "smcpc/config/load.hpp"
+#include "smcpc/runtime/forwarding_bus.hpp"
 #include "smcpc/transport/inprocess_bus.hpp"
 
 namespace smcpc::runtime {
@@ -17,28 +18,17 @@ std::vector<AgentPlan> paper_plans() {
 }
 
 // Drops the predictions of one agent for a range of steps (a silent link).
-class SilencingBus final : public Bus {
+class SilencingBus final : public ForwardingBus {
  public:
   SilencingBus(Bus& inner, AgentId agent, Step from, Step to)
-      : inner_(inner), agent_(agent), from_(from), to_(to) {}
-  void publish(const PoseSample& s) override { inner_.publish(s); }
+      : ForwardingBus(inner), agent_(agent), from_(from), to_(to) {}
+  using ForwardingBus::publish;
   void publish(const PredictionSample& s) override {
     if (s.agent == agent_ && s.step >= from_ && s.step < to_) return;
-    inner_.publish(s);
+    ForwardingBus::publish(s);
   }
-  void publish(const CommandSample& s) override { inner_.publish(s); }
-  void publish(const ActuationSample& s) override { inner_.publish(s); }
-  void publish(const TruthSample& s) override { inner_.publish(s); }
-  void publish(const StatusSample& s) override { inner_.publish(s); }
-  void subscribe(Handler<PoseSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<PredictionSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<CommandSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<ActuationSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<TruthSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<StatusSample> h) override { inner_.subscribe(std::move(h)); }
 
  private:
-  Bus& inner_;
   AgentId agent_;
   Step from_, to_;
 };

@@ -5,36 +5,24 @@
 
 #include <vector>
 
-#include "smcpc/runtime/bus.hpp"
+#include "smcpc/runtime/forwarding_bus.hpp"
 
 namespace smcpc::runtime {
 
-class DeferredTruth final : public Bus {
+class DeferredTruth final : public ForwardingBus {
  public:
-  explicit DeferredTruth(Bus& inner) : inner_(inner) {}
+  using ForwardingBus::ForwardingBus;
+  using ForwardingBus::publish;
 
-  void publish(const PoseSample& s) override { inner_.publish(s); }
-  void publish(const PredictionSample& s) override { inner_.publish(s); }
-  void publish(const CommandSample& s) override { inner_.publish(s); }
-  void publish(const ActuationSample& s) override { inner_.publish(s); }
   void publish(const TruthSample& s) override { held_.push_back(s); }
-  void publish(const StatusSample& s) override { inner_.publish(s); }
-
-  void subscribe(Handler<PoseSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<PredictionSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<CommandSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<ActuationSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<TruthSample> h) override { inner_.subscribe(std::move(h)); }
-  void subscribe(Handler<StatusSample> h) override { inner_.subscribe(std::move(h)); }
 
   /// Publishes the held truth samples, in order.
   void flush() {
-    for (const auto& s : held_) inner_.publish(s);
+    for (const auto& s : held_) inner().publish(s);
     held_.clear();
   }
 
  private:
-  Bus& inner_;
   std::vector<TruthSample> held_;
 };
 
