@@ -206,7 +206,7 @@ int run(const service::DaemonArgs& args) {
       });
     }
     if (!go) {
-      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
+      reason = lockstep ? service::stop_reason() : clock.stop_reason();
       break;
     }
     // One frame per agent, in construction order.

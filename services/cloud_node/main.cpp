@@ -45,10 +45,19 @@ constexpr const char* kUsage =
 struct Hosted {
   runtime::AgentPlan plan;
   std::unique_ptr<runtime::ControllerComponent> controller;
-  std::vector<service::Need> needs;  // for the current step (lockstep)
+  std::vector<service::Need> needs;         // for the current step (lockstep)
+  std::string pose_link;                    // link names for LinkLatency, made once
+  std::vector<std::string> neighbor_links;  // parallel to plan.neighbors
   long cooperation_waiting = 0;
   long rows_missing = 0;
 };
+
+// Steps controller `h` and counts the steps it ran without cooperation.
+void step_hosted(Hosted& h, runtime::Step k) {
+  const auto status = h.controller->step(k);
+  h.cooperation_waiting += status == control::StepStatus::cooperation_waiting ? 1 : 0;
+  h.rows_missing += status == control::StepStatus::neighbor_rows_missing ? 1 : 0;
+}
 
 // What controller `h` can release at step k: its pose of step k - s_i and
 // every neighbour's prediction of step k - c_ij (nothing before step 0).
@@ -79,6 +88,11 @@ int run(const service::DaemonArgs& args) {
     Hosted h;
     h.plan = plans[static_cast<std::size_t>(i)];
     h.controller = std::make_unique<runtime::ControllerComponent>(h.plan, member.bus());
+    h.pose_link = "pose " + h.plan.name + " <- sensor-gateway";
+    for (const auto& n : h.plan.neighbors) {
+      h.neighbor_links.push_back("prediction " + h.plan.name + " <- " +
+                                 scenario->agents[static_cast<std::size_t>(n.agent)].name);
+    }
     hosted.push_back(std::move(h));
   }
   std::string names;
@@ -102,8 +116,7 @@ int run(const service::DaemonArgs& args) {
           for (const auto& h : hosted) {
             if (static_cast<runtime::AgentId>(h.plan.index) != p.agent) continue;
             const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.5));
-            if (latency.add("pose " + h.plan.name + " <- sensor-gateway", sent,
-                            (h.plan.s + 0.25) * T)) {
+            if (latency.add(h.pose_link, sent, (h.plan.s + 0.25) * T)) {
               member.count_late_sample();
             }
           }
@@ -111,11 +124,11 @@ int run(const service::DaemonArgs& args) {
     member.bus().subscribe(
         runtime::Handler<runtime::PredictionSample>([&, T](const runtime::PredictionSample& p) {
           for (const auto& h : hosted) {
-            for (const auto& n : h.plan.neighbors) {
+            for (std::size_t i = 0; i < h.plan.neighbors.size(); ++i) {
+              const auto& n = h.plan.neighbors[i];
               if (static_cast<runtime::AgentId>(n.agent) != p.agent) continue;
               const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.75));
-              const auto& from = scenario->agents[static_cast<std::size_t>(n.agent)].name;
-              if (latency.add("prediction " + h.plan.name + " <- " + from, sent, n.delay * T)) {
+              if (latency.add(h.neighbor_links[i], sent, n.delay * T)) {
                 member.count_late_sample();
               }
             }
@@ -136,12 +149,10 @@ int run(const service::DaemonArgs& args) {
           go = false;
           break;
         }
-        const auto status = h.controller->step(k);
-        h.cooperation_waiting += status == control::StepStatus::cooperation_waiting ? 1 : 0;
-        h.rows_missing += status == control::StepStatus::neighbor_rows_missing ? 1 : 0;
+        step_hosted(h, k);
       }
       if (!go) {
-        reason = "signal " + std::to_string(service::stop_signal());
+        reason = service::stop_reason();
         break;
       }
       if (args.seconds && std::chrono::steady_clock::now() - started >
@@ -154,12 +165,7 @@ int run(const service::DaemonArgs& args) {
         reason = clock->stop_reason();
         break;
       }
-      member.bus().drain();
-      for (auto& h : hosted) {
-        const auto status = h.controller->step(k);
-        h.cooperation_waiting += status == control::StepStatus::cooperation_waiting ? 1 : 0;
-        h.rows_missing += status == control::StepStatus::neighbor_rows_missing ? 1 : 0;
-      }
+      for (auto& h : hosted) step_hosted(h, k);  // wait_for_step drained the bus
     }
     ++done;
     if (clock) {

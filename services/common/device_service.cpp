@@ -13,21 +13,9 @@
 #include <thread>
 
 #include "smcpc/devices/frame_receiver.hpp"
-#include "smcpc/transport/factory.hpp"
 #include "stop_signal.hpp"
 
 namespace smcpc::service {
-
-std::unique_ptr<runtime::Bus> device_bus(const config::Scenario& scenario, const char* program) {
-  const std::string vendor = transport::resolve_vendor(scenario.transport.vendor);
-  if (vendor == "inprocess") {
-    throw std::invalid_argument(
-        std::string(program) + " talks to the other processes over DDS: " +
-        "set transport.vendor to fastdds or cyclonedds (or SMCPC_DDS_VENDOR; "
-        "config/devices-example.yaml is an example)");
-  }
-  return transport::make_bus(vendor, transport::dds_options(scenario));
-}
 
 namespace {
 
@@ -67,7 +55,7 @@ bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::d
   const auto due = epoch_ + period_ * k;
   for (;;) {
     if (stop_requested()) {
-      reason_ = "signal " + std::to_string(stop_signal());
+      reason_ = service::stop_reason();
       return false;
     }
     const auto now = Clock::now();

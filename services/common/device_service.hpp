@@ -1,6 +1,6 @@
 #pragma once
 // What the device executables (plant, actuator gateway, sensor gateway)
-// share: the DDS bus they join, the realtime step clock, and the --stats
+// share: the realtime step clock, the lockstep links, and the --stats
 // report of their UDP link.
 //
 // Clock (realtime): step k is due at epoch + kT + offset. The epoch is
@@ -29,11 +29,6 @@
 #include "smcpc/runtime/queued_bus.hpp"
 
 namespace smcpc::service {
-
-/// The scenario's DDS bus (transport.vendor, SMCPC_DDS_VENDOR overriding).
-/// Throws std::invalid_argument naming `program` when the vendor is
-/// `inprocess`: a separate process cannot share an in-process bus.
-std::unique_ptr<runtime::Bus> device_bus(const config::Scenario& scenario, const char* program);
 
 /// The step clock above. `run_for` bounds the whole run (--seconds).
 class StepClock {

@@ -35,4 +35,8 @@ int stop_signal() {
   return g_signal.load();
 }
 
+std::string stop_reason() {
+  return "signal " + std::to_string(stop_signal());
+}
+
 }  // namespace smcpc::service

@@ -3,6 +3,8 @@
 // stop_requested() and returns, so that destructors run (DDS participants
 // deleted, no shared-memory files left, sockets closed, stats written).
 
+#include <string>
+
 namespace smcpc::service {
 
 /// Installs the handlers (idempotent). A second signal while stopping is
@@ -11,5 +13,7 @@ void install_stop_handlers();
 bool stop_requested();
 /// The signal that asked to stop, or 0.
 int stop_signal();
+/// "signal N", for logs and --stats ("stopped_by").
+std::string stop_reason();
 
 }  // namespace smcpc::service

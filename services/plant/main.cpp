@@ -18,6 +18,7 @@
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "frame_arrivals.hpp"
 #include "lockstep_wait.hpp"
 #include "run_member.hpp"
 #include "scenario_loading.hpp"
@@ -44,24 +45,6 @@ constexpr const char* kUsage =
     "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
     "first. --stats FILE: the UDP and drop counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
-
-// Lockstep: the newest step of which each agent's frame is in.
-struct Arrivals {
-  std::vector<runtime::Step> newest;
-  bool all_at(runtime::Step k) const {
-    return std::all_of(newest.begin(), newest.end(), [&](runtime::Step n) { return n >= k; });
-  }
-  std::string missing(runtime::Step k, const char* what) const {
-    std::string out;
-    for (std::size_t a = 0; a < newest.size(); ++a) {
-      if (newest[a] < k) {
-        out += fmt::format("{}{} frame of agent {} step {} (from its actuator gateway, UDP)",
-                           out.empty() ? "" : "; ", what, a, k);
-      }
-    }
-    return out;
-  }
-};
 
 // What differs between the two plants.
 struct Table {
@@ -131,15 +114,15 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
       std::chrono::duration<double>(scenario->devices.resend_timeout));
   constexpr std::size_t kVerdicts = std::size(Model::kVerdicts);
   long verdicts[kVerdicts] = {};
-  Arrivals arrivals{std::vector<runtime::Step>(agents.size(), -1)};
+  service::FrameArrivals arrivals(agents.size(), std::string(Model::kInput) + " frame",
+                                  "its actuator gateway, UDP");
   devices::FrameLink link(std::move(socket), link_options,
                           [&](const devices::Frame& frame, const devices::Ipv4Endpoint&) {
                             if (const auto* input = std::get_if<typename Model::Input>(&frame)) {
                               const int verdict = static_cast<int>(plant.apply(*input));
                               ++verdicts[verdict];
                               if (verdict == Model::kApplied) {
-                                auto& n = arrivals.newest.at(input->header.agent);
-                                n = std::max(n, input->header.step);
+                                arrivals.note(input->header.agent, input->header.step);
                               }
                             }
                           });
@@ -169,10 +152,10 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
                                              member.self().id, k, scenario->launch.wait_report,
                                              [&] { return arrivals.all_at(k - 1); },
                                              [&] { link.pump(std::chrono::milliseconds(20)); },
-                                             [&] { return arrivals.missing(k - 1, Model::kInput); })
+                                             [&] { return arrivals.missing(k - 1); })
                              : clock.wait_for_step(k, link);
     if (!go) {
-      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
+      reason = lockstep ? service::stop_reason() : clock.stop_reason();
       break;
     }
     if (k > 0) {

@@ -124,7 +124,7 @@ int run(const service::DaemonArgs& args) {
       next_progress = now + std::chrono::seconds(1);
     }
     if (service::stop_requested()) {
-      reason = "signal " + std::to_string(service::stop_signal());
+      reason = service::stop_reason();
       break;
     }
     if (give_up && now >= *give_up) {

@@ -10,6 +10,7 @@
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
+#include "frame_arrivals.hpp"
 #include "lockstep_wait.hpp"
 #include "run_member.hpp"
 #include "scenario_loading.hpp"
@@ -56,13 +57,12 @@ int run(const service::DaemonArgs& args) {
   link_options.resend_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(scenario->devices.resend_timeout));
   // Lockstep: the newest step of which each agent's boundary frame is in.
-  std::vector<runtime::Step> newest(scenario->agents.size(), -1);
+  service::FrameArrivals arrivals(scenario->agents.size(), "pose frame", "plant, UDP");
   devices::FrameLink link(std::move(socket), link_options,
                           [&](const devices::Frame& frame, const devices::Ipv4Endpoint&) {
                             if (const auto* pose = std::get_if<devices::PoseFrame>(&frame)) {
                               gateway.on_frame(*pose);
-                              auto& n = newest.at(pose->header.agent);
-                              n = std::max(n, pose->header.step);
+                              arrivals.note(pose->header.agent, pose->header.step);
                             }
                           });
   spdlog::info("sensor_gateway: {} agents, listening on {}", agents.size(),
@@ -79,25 +79,12 @@ int run(const service::DaemonArgs& args) {
   for (runtime::Step k = first; k < steps; ++k) {
     const bool go = lockstep ? service::await_until(
                                    member.self().id, k, scenario->launch.wait_report,
-                                   [&] {
-                                     return std::all_of(newest.begin(), newest.end(),
-                                                        [&](runtime::Step n) { return n >= k; });
-                                   },
+                                   [&] { return arrivals.all_at(k); },
                                    [&] { link.pump(std::chrono::milliseconds(20)); },
-                                   [&] {
-                                     std::string out;
-                                     for (std::size_t a = 0; a < newest.size(); ++a) {
-                                       if (newest[a] < k) {
-                                         out += fmt::format(
-                                             "{}pose frame of agent {} step {} (from plant, UDP)",
-                                             out.empty() ? "" : "; ", a, k);
-                                       }
-                                     }
-                                     return out;
-                                   })
+                                   [&] { return arrivals.missing(k); })
                              : clock.wait_for_step(k, link);
     if (!go) {
-      reason = lockstep ? "signal " + std::to_string(service::stop_signal()) : clock.stop_reason();
+      reason = lockstep ? service::stop_reason() : clock.stop_reason();
       break;
     }
     link.pump(std::chrono::milliseconds(0));

@@ -15,6 +15,7 @@
 #include <set>
 #include <streambuf>
 
+#include "child_spec.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "load_scenario.hpp"
@@ -102,11 +103,6 @@ const char* program_of(runtime::ProcessKind kind) {
       return "smcpc-recorder";
   }
   return "";
-}
-
-std::string file_name(std::string id) {
-  std::replace(id.begin(), id.end(), '/', '_');
-  return id;
 }
 
 }  // namespace
@@ -205,8 +201,12 @@ int run_launch(int argc, char** argv) {
         break;
     }
     if (p->kind != runtime::ProcessKind::recorder) {
-      spec.argv.insert(spec.argv.end(),
-                       {"--stats", (out / "stats" / (file_name(p->id) + ".json")).string()});
+      spec.argv.insert(
+          spec.argv.end(),
+          {"--stats",
+           (out / "stats" /
+            std::filesystem::path(launch::log_file_name(p->id)).replace_extension(".json"))
+               .string()});
     }
     if (realtime) {
       spec.argv.insert(spec.argv.end(), {"--epoch", fmt::format("{:.6f}", epoch), "--await-peers"});

@@ -24,7 +24,7 @@ const char* sample_kind_name(SampleKind kind) noexcept {
   return kNames[static_cast<std::size_t>(kind)];
 }
 
-QueuedBus::QueuedBus(Bus& inner, std::size_t agents) : inner_(inner) {
+QueuedBus::QueuedBus(Bus& inner, std::size_t agents) : ForwardingBus(inner) {
   for (auto& n : newest_) n.assign(agents, -1);
 }
 
@@ -32,7 +32,7 @@ template <typename T>
 void QueuedBus::add(Handler<T> h) {
   auto& list = std::get<std::vector<Handler<T>>>(handlers_);
   if (list.empty()) {
-    inner_.subscribe(Handler<T>([this](const T& s) { enqueue(Sample(s)); }));
+    inner().subscribe(Handler<T>([this](const T& s) { enqueue(Sample(s)); }));
   }
   list.push_back(std::move(h));
 }

@@ -18,7 +18,7 @@
 #include <variant>
 #include <vector>
 
-#include "smcpc/runtime/bus.hpp"
+#include "smcpc/runtime/forwarding_bus.hpp"
 
 namespace smcpc::runtime {
 
@@ -27,17 +27,11 @@ inline constexpr std::size_t kSampleKinds = 6;
 /// "pose", "prediction", ... (the topic keys of the configuration).
 const char* sample_kind_name(SampleKind kind) noexcept;
 
-class QueuedBus final : public Bus {
+class QueuedBus final : public ForwardingBus {
  public:
   /// `agents`: how many agents the scenario has (newest() tracks those).
+  /// Publishing goes straight to `inner` (ForwardingBus).
   QueuedBus(Bus& inner, std::size_t agents);
-
-  void publish(const PoseSample& s) override { inner_.publish(s); }
-  void publish(const PredictionSample& s) override { inner_.publish(s); }
-  void publish(const CommandSample& s) override { inner_.publish(s); }
-  void publish(const ActuationSample& s) override { inner_.publish(s); }
-  void publish(const TruthSample& s) override { inner_.publish(s); }
-  void publish(const StatusSample& s) override { inner_.publish(s); }
 
   void subscribe(Handler<PoseSample> h) override;
   void subscribe(Handler<PredictionSample> h) override;
@@ -68,7 +62,6 @@ class QueuedBus final : public Bus {
   void add(Handler<T> h);
   void enqueue(Sample s);
 
-  Bus& inner_;
   std::mutex mutex_;
   std::condition_variable arrived_;
   using Arrival = std::pair<Sample, std::chrono::steady_clock::time_point>;
