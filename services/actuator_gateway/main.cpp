@@ -227,7 +227,7 @@ int run(const service::DaemonArgs& args) {
   spdlog::info("actuator_gateway: stopped after {} steps ({}), {} datagrams dropped", ran, reason,
                link.receiver().total());
   service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
-    json.field("deadline_misses", clock.deadline_misses());
+    clock.write_json(json);
     json.key("agents").begin_object();
     for (const auto& a : agents) {
       json.key(a.name).begin_object();

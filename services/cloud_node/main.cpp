@@ -185,7 +185,11 @@ int run(const service::DaemonArgs& args) {
   if (args.stats) {
     service::write_json_stats(*args.stats, kProgram, done, reason, [&](runtime::JsonWriter& json) {
       json.field("vendor", member.vendor());
-      json.field("deadline_misses", clock ? clock->deadline_misses() : 0L);
+      if (clock) {
+        clock->write_json(json);
+      } else {
+        json.field("deadline_misses", 0L);
+      }
       json.field("late_samples", latency.late());
       latency.write(json);
       json.field("dropped_samples", static_cast<long>(member.dds().drops().total()));

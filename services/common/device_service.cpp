@@ -38,6 +38,9 @@ StepClock::StepClock(double period_s, double offset_fraction, std::optional<doub
       base_(steady_epoch(epoch_s)),
       epoch_(base_ + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(period_s * offset_fraction))) {
+  unix_at_base_s_ =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() +
+      std::chrono::duration<double>(base_ - Clock::now()).count();
   if (run_for_s) {
     end_ = Clock::now() +
            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*run_for_s));
@@ -65,7 +68,18 @@ bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::d
     }
     if (now >= due) {
       wait(Clock::duration::zero());  // what is queued, even when behind
-      if (Clock::now() > due + period_ / 2) ++misses_;
+      const double late_ms =
+          std::chrono::duration<double, std::milli>(Clock::now() - due).count();
+      max_late_ms_ = std::max(max_late_ms_, late_ms);
+      if (Clock::now() - due > period_ / 2) {
+        ++misses_;
+        if (miss_log_.size() < kMissLog) {
+          miss_log_.push_back(
+              {k, unix_at_base_s_ + std::chrono::duration<double>(due - base_).count(), late_ms});
+        }
+        spdlog::warn("step {}: began {:.1f} ms late, beyond half the period (deadline miss {})", k,
+                     late_ms, misses_);
+      }
       return true;
     }
     // Bounded slices, so a signal or the end is noticed within 50 ms.
@@ -73,6 +87,20 @@ bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::d
     if (end_) slice = std::min<Clock::duration>(slice, *end_ - now);
     wait(slice);
   }
+}
+
+void StepClock::write_json(runtime::JsonWriter& json) const {
+  json.field("deadline_misses", misses_);
+  json.field("max_start_late_ms", max_late_ms_);
+  json.key("deadline_miss_log").begin_array();
+  for (const auto& m : miss_log_) {
+    json.begin_object();
+    json.field("step", static_cast<long long>(m.step));
+    json.field("due_unix_s", m.due_unix_s);
+    json.field("late_ms", m.late_ms);
+    json.end_object();
+  }
+  json.end_array();
 }
 
 bool StepClock::wait_for_step(runtime::Step k, devices::FrameLink& link) {

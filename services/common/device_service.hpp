@@ -21,6 +21,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "smcpc/config/scenario.hpp"
 #include "smcpc/devices/frame_link.hpp"
@@ -58,6 +59,21 @@ class StepClock {
   Clock::duration period() const { return period_; }
   /// Steps that began more than T/2 after they were due.
   long deadline_misses() const { return misses_; }
+  /// One deadline miss: when its step was due [s since 1970] and how late
+  /// it began.
+  struct Miss {
+    runtime::Step step = 0;
+    double due_unix_s = 0.0;
+    double late_ms = 0.0;
+  };
+  /// The first kMissLog misses (the count goes on beyond them).
+  static constexpr std::size_t kMissLog = 100;
+  const std::vector<Miss>& misses() const { return miss_log_; }
+  /// The latest start of any step after it was due [ms].
+  double max_start_late_ms() const { return max_late_ms_; }
+  /// Writes "deadline_misses", "max_start_late_ms" and "deadline_miss_log"
+  /// (each miss's step, due_unix_s and late_ms) into a --stats object.
+  void write_json(runtime::JsonWriter& json) const;
   /// Why the last wait_for_step() returned false ("signal 15", "--seconds").
   const std::string& stop_reason() const { return reason_; }
 
@@ -68,6 +84,9 @@ class StepClock {
   std::optional<Clock::time_point> end_;
   std::string reason_;
   long misses_ = 0;
+  double max_late_ms_ = 0.0;
+  double unix_at_base_s_ = 0.0;  // the wall clock at base_, for the miss log
+  std::vector<Miss> miss_log_;
 };
 
 /// How often a lockstep link resends an unacknowledged frame before it

@@ -178,7 +178,7 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
                link.receiver().total());
   service::write_stats(
       args.stats, kProgram, advanced, reason, link, [&](runtime::JsonWriter& json) {
-        json.field("deadline_misses", clock.deadline_misses());
+        clock.write_json(json);
         // Periods without a valve frame: that ABS's valves
         // stayed closed (a gateway down, frames lost).
         json.key("missing_steps").begin_object();

@@ -103,7 +103,7 @@ int run(const service::DaemonArgs& args) {
       "datagrams dropped",
       ran, reason, published, missing, link.receiver().total());
   service::write_stats(args.stats, kProgram, ran, reason, link, [&](runtime::JsonWriter& json) {
-    json.field("deadline_misses", clock.deadline_misses());
+    clock.write_json(json);
     json.field("published", published);
     json.field("missing", missing);
     json.key("pose_frames").begin_object();

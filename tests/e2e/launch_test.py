@@ -16,8 +16,9 @@ cases:
   lockstep-30             30 agents on 3 clouds, sparse ring graph
                           (VENDOR: fastdds, cyclonedds or mixed); each equal to
                           `smcpc simulate` of the same scenario, byte for byte
-  realtime                T = 0.05 s, 800 steps, 3 agents: no deadline miss,
-                          the formation settles
+  realtime                T = 0.05 s, 800 steps, 3 agents: no deadline miss
+                          (but during a stall of the whole machine, seen by
+                          stall_probe.py), the formation settles
   sigint                  SIGINT mid-run: children gone within 5 s, exit != 0
   kill-gateway            kill -9 of one actuator gateway: restarted, its ABS
                           without valve frames meanwhile, the run completes
@@ -166,6 +167,59 @@ def stats(out, name):
         return json.load(f)
 
 
+def start_stall_probe(path, seconds):
+    """The machine-stall probe (stall_probe.py), at a realtime priority above
+    every process of the run when this user may set one."""
+    probe = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                          "stall_probe.py"), str(seconds), path]
+    fifo = subprocess.run(["chrt", "-f", "90", "true"], capture_output=True).returncode == 0
+    return subprocess.Popen((["chrt", "-f", "90"] if fifo else []) + probe)
+
+
+def machine_stalls(path):
+    """(start, end) unix times of the stalls the probe saw; none unless it ran
+    at FIFO priority (at normal priority the run itself could delay it)."""
+    with open(path) as f:
+        lines = f.read().split("\n")
+    if lines[0] != "policy fifo":
+        print("stall probe: not at a realtime priority, so no miss is put down to the machine")
+        return []
+    stalls = []
+    for line in lines[1:]:
+        if line:
+            end, ms = map(float, line.split())
+            stalls.append((end - ms / 1e3 - 0.001, end))
+    return stalls
+
+
+def check_deadlines(out, probe_file, period):
+    """No deadline miss, except where the whole machine stalled: a miss
+    (a step begun more than T/2 after it was due) counts as the machine's
+    when, less the stalls the probe saw between due and begun, the step would
+    have begun within T/2."""
+    stalls = machine_stalls(probe_file)
+    print(f"machine stalls over 2 ms seen by the probe: {len(stalls)}, longest "
+          f"{max((e - b for b, e in stalls), default=0) * 1e3:.1f} ms")
+    unexplained = []
+    for f in sorted(os.listdir(os.path.join(out, "stats"))):
+        s = stats(out, f[:-5])
+        log = s.get("deadline_miss_log", [])
+        if s.get("deadline_misses", -1) != len(log):
+            fail(f"{f}: {s.get('deadline_misses')} deadline misses, {len(log)} in its log")
+        print(f"{f[:-5]}: {len(log)} deadline misses, latest start "
+              f"{s['max_start_late_ms']:.1f} ms after due")
+        for m in log:
+            begun = m["due_unix_s"] + m["late_ms"] / 1e3
+            stalled = sum(max(0.0, min(e, begun) - max(b, m["due_unix_s"])) for b, e in stalls)
+            explained = m["late_ms"] - stalled * 1e3 <= period / 2 * 1e3
+            print(f"  step {m['step']}: began {m['late_ms']:.1f} ms late, machine stalled "
+                  f"{stalled * 1e3:.1f} ms of it: {'the machine' if explained else 'smcpc'}")
+            if not explained:
+                unexplained.append((f[:-5], m["step"]))
+    if unexplained:
+        fail(f"deadline misses not explained by a stall of the machine: {unexplained}")
+
+
 def main():
     os.makedirs(WORK, exist_ok=True)
     shm_before = shm_entries()
@@ -207,14 +261,16 @@ def main():
         # come within 5 cm (smcpc simulate of the same file, lockstep).
         sets = common_sets(40, "realtime") + vendor_sets("cyclonedds") + [
             "--set", "timing.sample_time=0.05"]
-        p = launch(example, sets, out)
+        probe_file = os.path.join(WORK, "stalls.txt")
+        probe = start_stall_probe(probe_file, 300)
+        try:
+            p = launch(example, sets, out)
+        finally:
+            probe.terminate()
+            probe.wait(timeout=10)
         if p.returncode != 0:
             fail("the realtime run did not complete")
-        misses = {f[:-5]: stats(out, f[:-5]).get("deadline_misses", -1)
-                  for f in os.listdir(os.path.join(out, "stats"))}
-        print("deadline misses per process:", misses)
-        if any(m != 0 for m in misses.values()):
-            fail(f"deadline misses: {misses}")
+        check_deadlines(out, probe_file, 0.05)
         for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
             links = stats(out, node)["links"]
             print(node, {k: (round(v["max_ms"], 2), v["budget_ms"]) for k, v in links.items()})
