@@ -115,8 +115,9 @@ int run(const service::DaemonArgs& args) {
         runtime::Handler<runtime::PoseSample>([&, T](const runtime::PoseSample& p) {
           for (const auto& h : hosted) {
             if (static_cast<runtime::AgentId>(h.plan.index) != p.agent) continue;
-            const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.5));
-            if (latency.add(h.pose_link, sent, (h.plan.s + 0.25) * T)) {
+            const auto tick = clock->tick(p.step, 0.5);
+            const double took_s = seconds(member.bus().arrival_time() - tick);
+            if (latency.add(h.pose_link, took_s, (h.plan.s + 0.25) * T, clock->unix_time(tick))) {
               member.count_late_sample();
             }
           }
@@ -127,8 +128,9 @@ int run(const service::DaemonArgs& args) {
             for (std::size_t i = 0; i < h.plan.neighbors.size(); ++i) {
               const auto& n = h.plan.neighbors[i];
               if (static_cast<runtime::AgentId>(n.agent) != p.agent) continue;
-              const double sent = seconds(member.bus().arrival_time() - clock->tick(p.step, 0.75));
-              if (latency.add(h.neighbor_links[i], sent, n.delay * T)) {
+              const auto tick = clock->tick(p.step, 0.75);
+              const double took_s = seconds(member.bus().arrival_time() - tick);
+              if (latency.add(h.neighbor_links[i], took_s, n.delay * T, clock->unix_time(tick))) {
                 member.count_late_sample();
               }
             }

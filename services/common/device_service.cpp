@@ -68,14 +68,12 @@ bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::d
     }
     if (now >= due) {
       wait(Clock::duration::zero());  // what is queued, even when behind
-      const double late_ms =
-          std::chrono::duration<double, std::milli>(Clock::now() - due).count();
+      const double late_ms = std::chrono::duration<double, std::milli>(Clock::now() - due).count();
       max_late_ms_ = std::max(max_late_ms_, late_ms);
       if (Clock::now() - due > period_ / 2) {
         ++misses_;
         if (miss_log_.size() < kMissLog) {
-          miss_log_.push_back(
-              {k, unix_at_base_s_ + std::chrono::duration<double>(due - base_).count(), late_ms});
+          miss_log_.push_back({k, unix_time(due), late_ms});
         }
         spdlog::warn("step {}: began {:.1f} ms late, beyond half the period (deadline miss {})", k,
                      late_ms, misses_);

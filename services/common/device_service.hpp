@@ -57,6 +57,10 @@ class StepClock {
     return base_ + period_ * k + std::chrono::duration_cast<Clock::duration>(period_ * offset);
   }
   Clock::duration period() const { return period_; }
+  /// A time point of this clock as wall-clock time [s since 1970].
+  double unix_time(Clock::time_point t) const {
+    return unix_at_base_s_ + std::chrono::duration<double>(t - base_).count();
+  }
   /// Steps that began more than T/2 after they were due.
   long deadline_misses() const { return misses_; }
   /// One deadline miss: when its step was due [s since 1970] and how late

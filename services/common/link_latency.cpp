@@ -6,7 +6,8 @@
 
 namespace smcpc::service {
 
-bool LinkLatency::add(const std::string& link, double latency_s, double budget_s) {
+bool LinkLatency::add(const std::string& link, double latency_s, double budget_s,
+                      double sent_unix_s) {
   Link& l = links_[link];
   ++l.samples;
   l.sum_s += latency_s;
@@ -17,6 +18,7 @@ bool LinkLatency::add(const std::string& link, double latency_s, double budget_s
   if (late) {
     ++l.late;
     ++late_;
+    if (l.late_log.size() < kLateLog) l.late_log.emplace_back(sent_unix_s, latency_s);
   }
   if (!l.warned && latency_s > 0.5 * budget_s) {
     l.warned = true;
@@ -38,6 +40,14 @@ void LinkLatency::write(runtime::JsonWriter& json) const {
     json.field("max_ms", 1e3 * l.max_s);
     json.field("budget_ms", 1e3 * l.budget_s);
     json.field("late", l.late);
+    json.key("late_log").begin_array();
+    for (const auto& [sent, latency] : l.late_log) {
+      json.begin_object();
+      json.field("sent_unix_s", sent);
+      json.field("latency_ms", 1e3 * latency);
+      json.end_object();
+    }
+    json.end_array();
     json.end_object();
   }
   json.end_object();

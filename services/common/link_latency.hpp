@@ -8,6 +8,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "smcpc/runtime/json_writer.hpp"
 
@@ -15,11 +17,16 @@ namespace smcpc::service {
 
 class LinkLatency {
  public:
-  /// `link`: e.g. "pose abs1 <- sensor-gateway". Returns true if late.
-  bool add(const std::string& link, double latency_s, double budget_s);
+  /// `link`: e.g. "pose abs1 <- sensor-gateway"; `sent_unix_s`: the
+  /// sender's tick [s since 1970], for the log of late samples. Returns
+  /// true if late.
+  bool add(const std::string& link, double latency_s, double budget_s, double sent_unix_s);
   double newest() const noexcept { return newest_; }
   long late() const noexcept { return late_; }
-  /// "links": {link: {samples, mean_ms, max_ms, budget_ms, late}}.
+  /// The first kLateLog late samples of each link are kept.
+  static constexpr std::size_t kLateLog = 100;
+  /// "links": {link: {samples, mean_ms, max_ms, budget_ms, late, late_log:
+  /// [{sent_unix_s, latency_ms}]}}.
   void write(runtime::JsonWriter& json) const;
 
  private:
@@ -30,6 +37,7 @@ class LinkLatency {
     double budget_s = 0.0;
     long late = 0;
     bool warned = false;
+    std::vector<std::pair<double, double>> late_log;  // sent [unix s], latency [s]
   };
   std::map<std::string, Link> links_;
   double newest_ = 0.0;

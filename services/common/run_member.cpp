@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -18,6 +19,19 @@ transport::Topic topic_of(runtime::SampleKind k) {
 static_assert(static_cast<int>(transport::Topic::status) ==
               static_cast<int>(runtime::SampleKind::status));
 
+// The process's DDS partitions (runtime/topology.hpp) as the bus's routes.
+transport::Routes routes_of(const runtime::Topology& t, const runtime::ProcessPlan& p) {
+  transport::Routes routes{};
+  for (std::size_t k = 0; k < runtime::kSampleKinds; ++k) {
+    if (!runtime::routed(static_cast<runtime::SampleKind>(k))) continue;
+    auto& r = routes[k];
+    r.partition_of_agent = t.agent_partition;
+    r.writes = p.partitions[k].writes;
+    r.reads = p.partitions[k].reads;
+  }
+  return routes;
+}
+
 }  // namespace
 
 RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind,
@@ -29,6 +43,15 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
     outside_.name = name;
     outside_.id = std::string(runtime::process_kind_name(kind)) + "/" + name;
     outside_.vendor = scenario.transport.vendor;
+    // Boards the topology does not group: read every partition of what a
+    // gateway reads, and keep what is for these boards.
+    std::vector<std::string> every = topology_.agent_partition;
+    std::sort(every.begin(), every.end());
+    every.erase(std::unique(every.begin(), every.end()), every.end());
+    for (std::size_t k = 0; k < runtime::kSampleKinds; ++k) {
+      if (runtime::routed(static_cast<runtime::SampleKind>(k)))
+        outside_.partitions[k].reads = every;
+    }
     self_ = &outside_;
   }
   if (self_ == nullptr) {
@@ -47,7 +70,9 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
                                 "(or launch.vendors." + self_->name + ") in " + scenario.source +
                                 " to fastdds or cyclonedds, or SMCPC_DDS_VENDOR");
   }
-  dds_ = transport::make_dds_bus(vendor, transport::dds_options(scenario));
+  auto options = transport::dds_options(scenario);
+  options.routes = routes_of(topology_, *self_);
+  dds_ = transport::make_dds_bus(vendor, options);
   queued_ = std::make_unique<runtime::QueuedBus>(*dds_, scenario.agents.size());
   status_.process = self_->id;
   queued_->subscribe(

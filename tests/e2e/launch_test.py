@@ -192,12 +192,33 @@ def machine_stalls(path):
     return stalls
 
 
-def check_deadlines(out, probe_file, period):
+def stalled(stalls, begin, end):
+    """Seconds of [begin, end] during which the machine stalled."""
+    return sum(max(0.0, min(e, end) - max(b, begin)) for b, e in stalls)
+
+
+def check_late_samples(name, link, stalls):
+    """No late sample on a link, except where the whole machine stalled: a
+    sample later than its link's budget counts as the machine's when, less
+    the stalls between its sender's tick and its arrival, it was in time."""
+    log = link.get("late_log", [])
+    if link["late"] != len(log):
+        fail(f"{name}: {link['late']} late samples, {len(log)} in its log")
+    for s in log:
+        took = s["latency_ms"] / 1e3
+        lost = stalled(stalls, s["sent_unix_s"], s["sent_unix_s"] + took)
+        machine = took - lost <= link["budget_ms"] / 1e3
+        print(f"  {name}: a sample took {s['latency_ms']:.1f} ms of a {link['budget_ms']} ms budget, "
+              f"machine stalled {lost * 1e3:.1f} ms of it: {'the machine' if machine else 'smcpc'}")
+        if not machine:
+            fail(f"{name}: a late sample not explained by a stall of the machine: {s}")
+
+
+def check_deadlines(out, stalls, period):
     """No deadline miss, except where the whole machine stalled: a miss
     (a step begun more than T/2 after it was due) counts as the machine's
     when, less the stalls the probe saw between due and begun, the step would
     have begun within T/2."""
-    stalls = machine_stalls(probe_file)
     print(f"machine stalls over 2 ms seen by the probe: {len(stalls)}, longest "
           f"{max((e - b for b, e in stalls), default=0) * 1e3:.1f} ms")
     unexplained = []
@@ -210,10 +231,10 @@ def check_deadlines(out, probe_file, period):
               f"{s['max_start_late_ms']:.1f} ms after due")
         for m in log:
             begun = m["due_unix_s"] + m["late_ms"] / 1e3
-            stalled = sum(max(0.0, min(e, begun) - max(b, m["due_unix_s"])) for b, e in stalls)
-            explained = m["late_ms"] - stalled * 1e3 <= period / 2 * 1e3
+            lost = stalled(stalls, m["due_unix_s"], begun)
+            explained = m["late_ms"] - lost * 1e3 <= period / 2 * 1e3
             print(f"  step {m['step']}: began {m['late_ms']:.1f} ms late, machine stalled "
-                  f"{stalled * 1e3:.1f} ms of it: {'the machine' if explained else 'smcpc'}")
+                  f"{lost * 1e3:.1f} ms of it: {'the machine' if explained else 'smcpc'}")
             if not explained:
                 unexplained.append((f[:-5], m["step"]))
     if unexplained:
@@ -270,7 +291,8 @@ def main():
             probe.wait(timeout=10)
         if p.returncode != 0:
             fail("the realtime run did not complete")
-        check_deadlines(out, probe_file, 0.05)
+        stalls = machine_stalls(probe_file)
+        check_deadlines(out, stalls, 0.05)
         for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
             links = stats(out, node)["links"]
             print(node, {k: (round(v["max_ms"], 2), v["budget_ms"]) for k, v in links.items()})
@@ -278,8 +300,9 @@ def main():
             if len(links) != expected:
                 fail(f"{node} measured {len(links)} links, expected {expected}: {sorted(links)}")
             for name, l in links.items():
-                if l["samples"] < 700 or l["late"] != 0 or not 0 < l["max_ms"] < l["budget_ms"]:
+                if l["samples"] < 700 or not 0 < l["mean_ms"] < l["budget_ms"]:
                     fail(f"{node} link {name}: {l}")
+                check_late_samples(f"{node} link {name}", l, stalls)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         print("formation:", summary["formation"])

@@ -423,6 +423,53 @@ TEST_P(DdsContract, HandlersRunOffThePublishersThreadAndMayPublish) {
   }
 }
 
+// Routed topics (DdsOptions::routes): a sample about agent i goes through the
+// writer of i's partition and reaches only readers of that partition; one
+// whose partition the bus has no writer in is counted, not sent.
+TEST_P(DdsContract, RoutedSamplesReachOnlyReadersOfTheirPartition) {
+  const std::vector<std::string> of_agent{"smcpc/test/a", "smcpc/test/b", "smcpc/test/b"};
+  auto routed = [&](std::vector<std::string> writes, std::vector<std::string> reads) {
+    auto o = options(9);
+    o.routes[static_cast<std::size_t>(Topic::pose)] = {of_agent, std::move(writes),
+                                                       std::move(reads)};
+    return make_bus(GetParam(), o);
+  };
+  auto writer = routed({"smcpc/test/a", "smcpc/test/b"}, {});
+  auto reader_a = routed({}, {"smcpc/test/a"});
+  auto reader_b = routed({}, {"smcpc/test/b"});
+  Inbox<runtime::PoseSample> got_a, got_b;
+  reader_a->subscribe(runtime::Handler<runtime::PoseSample>([&](const auto& s) { got_a.push(s); }));
+  reader_b->subscribe(runtime::Handler<runtime::PoseSample>([&](const auto& s) { got_b.push(s); }));
+  auto* w = dynamic_cast<DdsBus*>(writer.get());
+  auto* ra = dynamic_cast<DdsBus*>(reader_a.get());
+  auto* rb = dynamic_cast<DdsBus*>(reader_b.get());
+  ASSERT_TRUE(w->wait_for_readers(Topic::pose, 2, kMatchTimeout));  // one per partition
+  ASSERT_TRUE(ra->wait_for_writers(Topic::pose, 1, kMatchTimeout));
+  ASSERT_TRUE(rb->wait_for_writers(Topic::pose, 1, kMatchTimeout));
+  for (Step k = 0; k < 5; ++k) {
+    for (std::uint32_t agent = 0; agent < 3; ++agent) {
+      writer->publish(runtime::PoseSample{agent, k, 0.1 * agent, 0.0, 0.0});
+    }
+  }
+  // A reader without a writer: nothing to send its pose through.
+  reader_b->publish(runtime::PoseSample{1, 9, 0.0, 0.0, 0.0});
+  EXPECT_EQ(rb->unrouted(), 1u);
+  ASSERT_TRUE(got_a.wait_for(5));
+  ASSERT_TRUE(got_b.wait_for(10));
+  std::this_thread::sleep_for(300ms);  // room for anything that should not come
+  EXPECT_EQ(w->matched_readers(Topic::pose), 2);
+  EXPECT_EQ(rb->matched_readers(Topic::pose), 0);  // it has no pose writer
+  const auto a = got_a.items();
+  const auto b = got_b.items();
+  ASSERT_EQ(a.size(), 5u);
+  ASSERT_EQ(b.size(), 10u);
+  for (const auto& s : a) EXPECT_EQ(s.agent, 0u);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    EXPECT_EQ(b[i].agent, 1u + i % 2);  // in write order, agent 1 then 2 each step
+    EXPECT_EQ(b[i].step, static_cast<Step>(i / 2));
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, DdsContract, ::testing::ValuesIn(dds_vendors()),
                          [](const auto& vendor) { return vendor.param; });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(DdsContract);

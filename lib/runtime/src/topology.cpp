@@ -11,7 +11,61 @@ std::string lookup(const std::map<std::string, std::string>& m, const std::strin
   return it == m.end() ? fallback : it->second;
 }
 
+// The sorted, distinct partitions of some agents.
+std::vector<std::string> partitions_of(const Topology& t, const std::vector<int>& agents) {
+  std::vector<std::string> out;
+  for (int a : agents) out.push_back(t.agent_partition[static_cast<std::size_t>(a)]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// Which agents' samples of each routed topic a process writes and reads.
+void plan_partitions(const config::Scenario& s, Topology& t) {
+  std::vector<int> all(s.agents.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  auto kind = [](ProcessPlan& p, SampleKind k) -> PartitionPlan& {
+    return p.partitions[static_cast<std::size_t>(k)];
+  };
+  auto pose = [&](ProcessPlan& p) -> PartitionPlan& { return kind(p, SampleKind::pose); };
+  for (auto& p : t.processes) {
+    const auto own = partitions_of(t, p.agents);
+    switch (p.kind) {
+      case ProcessKind::sensor_gateway:
+        pose(p).writes = partitions_of(t, all);
+        break;
+      case ProcessKind::actuator_gateway:
+        kind(p, SampleKind::command).reads = own;
+        if (std::find(p.reads.begin(), p.reads.end(), SampleKind::pose) != p.reads.end()) {
+          pose(p).reads = own;
+        }
+        break;
+      case ProcessKind::cloud_node: {
+        pose(p).reads = own;
+        kind(p, SampleKind::command).writes = own;
+        kind(p, SampleKind::prediction).writes = own;
+        std::vector<int> neighbours;
+        for (int a : p.agents) {
+          for (const auto& n : s.agents[static_cast<std::size_t>(a)].neighbors) {
+            neighbours.push_back(s.agent_index(n));
+          }
+        }
+        kind(p, SampleKind::prediction).reads = partitions_of(t, neighbours);
+        break;
+      }
+      case ProcessKind::plant:
+      case ProcessKind::recorder:
+        break;
+    }
+  }
+}
+
 }  // namespace
+
+bool routed(SampleKind topic) noexcept {
+  return topic == SampleKind::pose || topic == SampleKind::prediction ||
+         topic == SampleKind::command;
+}
 
 const char* process_kind_name(ProcessKind kind) noexcept {
   static constexpr const char* kNames[] = {"plant", "sensor-gateway", "actuator-gateway",
@@ -78,20 +132,49 @@ Topology plan_topology(const config::Scenario& s) {
         1);
   }
   add(ProcessKind::recorder, "recorder", {}, {SampleKind::truth, SampleKind::status}, {}, 2);
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const int c = s.cloud_of(static_cast<int>(i));
+    t.agent_partition.push_back("smcpc/cloud/" + s.clouds[static_cast<std::size_t>(c)].name);
+  }
+  plan_partitions(s, t);
   return t;
 }
 
 std::vector<MatchExpectation> expected_matches(const Topology& t, const ProcessPlan& p) {
   std::vector<MatchExpectation> out;
   const int participants = static_cast<int>(t.processes.size());
+  auto reads = [](const ProcessPlan& q, SampleKind k) {
+    return std::find(q.reads.begin(), q.reads.end(), k) != q.reads.end();
+  };
+  auto part = [](const ProcessPlan& q, SampleKind k) -> const PartitionPlan& {
+    return q.partitions[static_cast<std::size_t>(k)];
+  };
+  auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
   for (SampleKind w : p.writes) {
-    const int readers = static_cast<int>(
-        std::count_if(t.processes.begin(), t.processes.end(), [&](const ProcessPlan& q) {
-          return std::find(q.reads.begin(), q.reads.end(), w) != q.reads.end();
-        }));
+    int readers = 0;
+    for (const auto& q : t.processes) {
+      if (!reads(q, w)) continue;
+      if (!routed(w)) {
+        ++readers;
+        continue;
+      }
+      for (const auto& partition : part(p, w).writes) readers += has(part(q, w).reads, partition);
+    }
     out.push_back({w, true, readers});
   }
-  for (SampleKind r : p.reads) out.push_back({r, false, participants});
+  for (SampleKind r : p.reads) {
+    if (!routed(r)) {
+      out.push_back({r, false, participants});
+      continue;
+    }
+    int writers = 0;
+    for (const auto& q : t.processes) {
+      for (const auto& partition : part(q, r).writes) writers += has(part(p, r).reads, partition);
+    }
+    out.push_back({r, false, writers});
+  }
   return out;
 }
 

@@ -51,16 +51,56 @@ TEST(Topology, EachProcessWaitsForEveryReaderOfWhatItWritesAndEveryWriter) {
   EXPECT_EQ(expected(plant, SampleKind::status, true), n);   // everyone reads status
   EXPECT_EQ(expected(plant, SampleKind::status, false), n);  // every participant writes it
   EXPECT_EQ(expected(plant, SampleKind::pose, false), -1);   // it reads no pose
+  // Routed topics count per partition: cloud-b's predictions are read by
+  // cloud-a only (abs3's neighbours are both on cloud-a), its commands by
+  // abs3's gateway only, and its pose reader matches the sensor gateway's
+  // writer of cloud-b's partition only.
   const auto cloud = expected_matches(t, *t.find(ProcessKind::cloud_node, "cloud-b"));
-  EXPECT_EQ(expected(cloud, SampleKind::prediction, true), 2);  // both cloud nodes
-  EXPECT_EQ(expected(cloud, SampleKind::command, true), 3);     // the three gateways
-  EXPECT_EQ(expected(cloud, SampleKind::pose, false), n);
+  EXPECT_EQ(expected(cloud, SampleKind::prediction, true), 1);
+  EXPECT_EQ(expected(cloud, SampleKind::prediction, false), 1);
+  EXPECT_EQ(expected(cloud, SampleKind::command, true), 1);
+  EXPECT_EQ(expected(cloud, SampleKind::pose, false), 1);
+  // cloud-a's agents are each other's neighbours: it reads its own
+  // predictions too, and both clouds read cloud-a's.
+  const auto cloud_a = expected_matches(t, *t.find(ProcessKind::cloud_node, "cloud-a"));
+  EXPECT_EQ(expected(cloud_a, SampleKind::prediction, true), 2);
+  EXPECT_EQ(expected(cloud_a, SampleKind::prediction, false), 2);
+  EXPECT_EQ(expected(cloud_a, SampleKind::command, true), 2);
   const auto sensor = expected_matches(t, *t.find(ProcessKind::sensor_gateway, "sensor-gateway"));
   EXPECT_EQ(expected(sensor, SampleKind::pose, true), 2);  // the cloud nodes (discrete)
   const auto table = plan_topology(paper({"plant.model=table"}));
   const auto sensor_table =
       expected_matches(table, *table.find(ProcessKind::sensor_gateway, "sensor-gateway"));
   EXPECT_EQ(expected(sensor_table, SampleKind::pose, true), 5);  // + the gateways' attitude
+}
+
+TEST(Topology, PerAgentTopicsAreRoutedByTheCloudOfTheirAgent) {
+  const auto t = plan_topology(paper());
+  const std::string a = "smcpc/cloud/cloud-a", b = "smcpc/cloud/cloud-b";
+  EXPECT_EQ(t.agent_partition, (std::vector<std::string>{a, a, b}));
+  auto part = [&](ProcessKind kind, const std::string& name, SampleKind k) {
+    return t.find(kind, name)->partitions[static_cast<std::size_t>(k)];
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(part(ProcessKind::sensor_gateway, "sensor-gateway", SampleKind::pose).writes,
+            (V{a, b}));
+  EXPECT_EQ(part(ProcessKind::cloud_node, "cloud-b", SampleKind::pose).reads, (V{b}));
+  EXPECT_EQ(part(ProcessKind::cloud_node, "cloud-b", SampleKind::prediction).reads, (V{a}));
+  EXPECT_EQ(part(ProcessKind::cloud_node, "cloud-b", SampleKind::prediction).writes, (V{b}));
+  EXPECT_EQ(part(ProcessKind::cloud_node, "cloud-a", SampleKind::prediction).reads, (V{a, b}));
+  EXPECT_EQ(part(ProcessKind::cloud_node, "cloud-a", SampleKind::command).writes, (V{a}));
+  EXPECT_EQ(part(ProcessKind::actuator_gateway, "abs3", SampleKind::command).reads, (V{b}));
+  // Discrete plant: the gateways read no poses, so no pose partition.
+  EXPECT_TRUE(part(ProcessKind::actuator_gateway, "abs3", SampleKind::pose).reads.empty());
+  const auto table = plan_topology(paper({"plant.model=table"}));
+  EXPECT_EQ(table.find(ProcessKind::actuator_gateway, "abs1")
+                ->partitions[static_cast<std::size_t>(SampleKind::pose)]
+                .reads,
+            (V{a}));
+  // Truth and status go everywhere they are read: not routed.
+  EXPECT_FALSE(routed(SampleKind::truth));
+  EXPECT_FALSE(routed(SampleKind::status));
+  EXPECT_TRUE(part(ProcessKind::plant, "plant", SampleKind::truth).writes.empty());
 }
 
 TEST(Topology, HostsVendorsAndGatewayGroupsComeFromTheFile) {

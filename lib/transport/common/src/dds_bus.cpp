@@ -1,11 +1,46 @@
 #include "smcpc/transport/dds_bus.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <stdexcept>
 #include <thread>
 
 namespace smcpc::transport {
 
 DdsBus::DdsBus(std::string vendor, DdsOptions options)
-    : vendor_(std::move(vendor)), options_(std::move(options)), drops_("transport." + vendor_) {}
+    : vendor_(std::move(vendor)), options_(std::move(options)), drops_("transport." + vendor_) {
+  for (Topic t : kAllTopics) {
+    const auto& r = options_.routes[static_cast<std::size_t>(t)];
+    if (!r.routed()) continue;
+    if (t == Topic::status) {
+      throw std::invalid_argument("transport: the status topic cannot be routed");
+    }
+    auto& slots = writer_of_agent_[static_cast<std::size_t>(t)];
+    for (const auto& partition : r.partition_of_agent) {
+      const auto it = std::find(r.writes.begin(), r.writes.end(), partition);
+      slots.push_back(it == r.writes.end() ? -1 : static_cast<int>(it - r.writes.begin()));
+    }
+  }
+}
+
+std::vector<std::string> DdsBus::writer_partitions(Topic topic) const {
+  const auto& r = options_.routes[static_cast<std::size_t>(topic)];
+  if (r.routed()) return r.writes;
+  return {std::string()};
+}
+
+void DdsBus::note_unrouted(Topic topic, std::uint32_t agent) {
+  const auto n = unrouted_.fetch_add(1) + 1;
+  const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+  auto last = last_unrouted_log_.load();
+  if (now - last > 1'000'000'000 && last_unrouted_log_.compare_exchange_strong(last, now)) {
+    spdlog::error(
+        "[transport.{}] not sent: a '{}' sample about agent {}, whose partition this process has "
+        "no writer in ({} such samples in all)",
+        vendor_, topic_key(topic), agent, n);
+  }
+}
 
 DdsBus::~DdsBus() = default;
 

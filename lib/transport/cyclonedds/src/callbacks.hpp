@@ -39,6 +39,9 @@ struct CycloneDdsBus::Callbacks {
  private:
   template <typename T>
   static void incompatible(void* arg, const char* peer, std::uint32_t policy) {
+    // Cyclone reports a partition mismatch as an incompatible QoS; for a
+    // routed topic (DdsOptions::routes) that is the routing doing its job.
+    if (policy == DDS_PARTITION_QOS_POLICY_ID) return;
     auto* self = static_cast<CycloneDdsBus*>(arg);
     if (self->qos_log_->tick() != 0) {
       cyclonedds::logger()->warn(

@@ -72,20 +72,30 @@ void CycloneDdsBus::create_writer(const DdsOptions& options) {
       cyclonedds::check(dds_create_topic(participant_->handle(), Traits::descriptor(), name.c_str(),
                                          qos.get(), nullptr),
                         cyclonedds::cannot("create topic", t));
-  dds_listener_t* listener = dds_create_listener(this);
-  dds_lset_offered_incompatible_qos(listener, &Callbacks::offered_incompatible_qos<T>);
-  const dds_entity_t writer =
-      dds_create_writer(participant_->handle(), topics_[index(t)], qos.get(), listener);
-  dds_delete_listener(listener);  // the writer keeps a copy
-  writers_[index(t)] = cyclonedds::check(writer, cyclonedds::cannot("create the writer of", t));
+  for (const auto& partition : writer_partitions(t)) {
+    // A partition is a publisher's QoS: a publisher per routed writer.
+    dds_entity_t parent = participant_->handle();
+    if (!partition.empty()) {
+      const cyclonedds::QosPtr pq(dds_create_qos());
+      dds_qset_partition1(pq.get(), partition.c_str());
+      parent = cyclonedds::check(dds_create_publisher(participant_->handle(), pq.get(), nullptr),
+                                 cyclonedds::cannot("create the publisher of", t));
+    }
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_offered_incompatible_qos(listener, &Callbacks::offered_incompatible_qos<T>);
+    const dds_entity_t writer = dds_create_writer(parent, topics_[index(t)], qos.get(), listener);
+    dds_delete_listener(listener);  // the writer keeps a copy
+    writers_[index(t)].push_back(
+        cyclonedds::check(writer, cyclonedds::cannot("create the writer of", t)));
+  }
 }
 
 template <typename T>
-void CycloneDdsBus::write_sample(const T& sample) {
+void CycloneDdsBus::write_sample(const T& sample, std::size_t writer) {
   const Topic t = cyclonedds::WireTraits<T>::topic;
   const auto wire = cyclonedds::to_wire(sample);
   const cyclonedds::WriteScope scope;
-  const dds_return_t rc = dds_write(writers_[index(t)], &wire);
+  const dds_return_t rc = dds_write(writers_[index(t)][writer], &wire);
   if (rc < 0) note_write_failure(t, rc);
 }
 
@@ -100,40 +110,47 @@ std::uint64_t CycloneDdsBus::write_failures() const {
   return write_failure_log_->total();
 }
 
-void CycloneDdsBus::write(const runtime::PoseSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::PoseSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
-void CycloneDdsBus::write(const runtime::PredictionSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::PredictionSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
-void CycloneDdsBus::write(const runtime::CommandSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::CommandSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
-void CycloneDdsBus::write(const runtime::ActuationSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::ActuationSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
-void CycloneDdsBus::write(const runtime::TruthSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::TruthSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
-void CycloneDdsBus::write(const runtime::StatusSample& s) {
-  write_sample(s);
+void CycloneDdsBus::write(const runtime::StatusSample& s, std::size_t writer) {
+  write_sample(s, writer);
 }
 
 // current_count includes this bus's own endpoint of the other kind when it
 // has one (its reader of a topic matches its own writer): the DdsBus
 // contract counts every match, as the Fast DDS backend does.
 int CycloneDdsBus::matched_readers(Topic topic) const {
-  dds_publication_matched_status_t st{};
-  if (dds_get_publication_matched_status(writers_[index(topic)], &st) < 0) return 0;
-  return static_cast<int>(st.current_count);
+  int n = 0;
+  for (const Entity w : writers_[index(topic)]) {
+    dds_publication_matched_status_t st{};
+    if (dds_get_publication_matched_status(w, &st) == 0) n += static_cast<int>(st.current_count);
+  }
+  return n;
 }
 
 bool CycloneDdsBus::flush(std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   bool all = true;
-  for (const Entity w : writers_) {
-    const auto left = std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
-    all = dds_wait_for_acks(w, static_cast<dds_duration_t>(left.count())) == DDS_RETCODE_OK && all;
+  for (const auto& topic_writers : writers_) {
+    for (const Entity w : topic_writers) {
+      const auto left =
+          std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
+      all =
+          dds_wait_for_acks(w, static_cast<dds_duration_t>(left.count())) == DDS_RETCODE_OK && all;
+    }
   }
   return all;
 }

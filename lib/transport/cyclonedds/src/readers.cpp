@@ -112,9 +112,22 @@ void CycloneDdsBus::create_reader() {
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_requested_incompatible_qos(listener, &Callbacks::requested_incompatible_qos<T>);
   if (listen) dds_lset_data_available(listener, &Callbacks::data_available<T>);
+  // A routed topic's reader reads its partitions, a subscriber's QoS.
+  dds_entity_t parent = participant_->handle();
+  const auto& route = options().routes[index(t)];
+  if (route.routed()) {
+    std::vector<const char*> names;
+    for (const auto& partition : route.reads) names.push_back(partition.c_str());
+    const cyclonedds::QosPtr sq(dds_create_qos());
+    dds_qset_partition(sq.get(), static_cast<uint32_t>(names.size()), names.data());
+    parent = dds_create_subscriber(participant_->handle(), sq.get(), nullptr);
+    if (parent < 0) {
+      dds_delete_listener(listener);
+      cyclonedds::check(parent, cyclonedds::cannot("create the subscriber of", t));
+    }
+  }
   // Published before the reader exists: its listener may fire at once.
-  const dds_entity_t reader =
-      dds_create_reader(participant_->handle(), topics_[index(t)], qos.get(), listener);
+  const dds_entity_t reader = dds_create_reader(parent, topics_[index(t)], qos.get(), listener);
   dds_delete_listener(listener);  // the reader keeps a copy
   cyclonedds::check(reader, cyclonedds::cannot("create the reader of", t));
   if (listen) {

@@ -9,11 +9,13 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -104,11 +106,12 @@ class DrainListener final : public dds::DataReaderListener {
   std::function<void(dds::DataReader*)> drain_;
 };
 
-// One topic with its writer and (once subscribed) its reader.
+// One topic with its writers (one per partition written, DdsBus::
+// writer_partitions()) and, once subscribed, its reader.
 template <typename Wire, typename PubSub, typename Domain>
 struct Endpoint {
   dds::Topic* topic = nullptr;
-  dds::DataWriter* writer = nullptr;
+  std::vector<dds::DataWriter*> writers;
   dds::DataReader* reader = nullptr;
   std::unique_ptr<DrainListener> listener;
 };
@@ -142,10 +145,16 @@ class FastDdsBus final : public DdsBus {
   ~FastDdsBus() override { shutdown(); }
 
   int matched_readers(Topic t) const override {
-    dds::PublicationMatchedStatus st;
-    const dds::DataWriter* w = writer_of(t);
-    if (w == nullptr || w->get_publication_matched_status(st) != ReturnCode_t::RETCODE_OK) return 0;
-    return st.current_count;
+    int n = 0;
+    visit(*this, t, [&](const auto& e) {
+      for (const dds::DataWriter* w : e.writers) {
+        dds::PublicationMatchedStatus st;
+        if (w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK) {
+          n += st.current_count;
+        }
+      }
+    });
+    return n;
   }
 
   int matched_writers(Topic t) const override {
@@ -162,25 +171,29 @@ class FastDdsBus final : public DdsBus {
     const auto end = std::chrono::steady_clock::now() + timeout;
     bool all = true;
     for (Topic t : kAllTopics) {
-      dds::DataWriter* w = nullptr;
-      visit(*this, t, [&](auto& e) { w = e.writer; });
-      const auto left =
-          std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
-      const auto ns = left.count();
-      const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
-                                             static_cast<std::uint32_t>(ns % 1000000000));
-      all = (w != nullptr && w->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK) && all;
+      std::vector<dds::DataWriter*> writers;
+      visit(*this, t, [&](auto& e) { writers = e.writers; });
+      for (dds::DataWriter* w : writers) {
+        const auto left =
+            std::max(std::chrono::nanoseconds(0), end - std::chrono::steady_clock::now());
+        const auto ns = left.count();
+        const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
+                                               static_cast<std::uint32_t>(ns % 1000000000));
+        all = w->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK && all;
+      }
     }
     return all;
   }
 
  protected:
-  void write(const runtime::PoseSample& s) override { send(pose_, s); }
-  void write(const runtime::PredictionSample& s) override { send(prediction_, s); }
-  void write(const runtime::CommandSample& s) override { send(command_, s); }
-  void write(const runtime::ActuationSample& s) override { send(actuation_, s); }
-  void write(const runtime::TruthSample& s) override { send(truth_, s); }
-  void write(const runtime::StatusSample& s) override { send(status_, s); }
+  void write(const runtime::PoseSample& s, std::size_t w) override { send(pose_, s, w); }
+  void write(const runtime::PredictionSample& s, std::size_t w) override {
+    send(prediction_, s, w);
+  }
+  void write(const runtime::CommandSample& s, std::size_t w) override { send(command_, s, w); }
+  void write(const runtime::ActuationSample& s, std::size_t w) override { send(actuation_, s, w); }
+  void write(const runtime::TruthSample& s, std::size_t w) override { send(truth_, s, w); }
+  void write(const runtime::StatusSample& s, std::size_t w) override { send(status_, s, w); }
 
   void open_reader(Topic t) override {
     visit(*this, t, [&](auto& e) { attach(t, e); });
@@ -202,8 +215,32 @@ class FastDdsBus final : public DdsBus {
     dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
     apply_qos(q, options().qos[t]);
     q.reliable_writer_qos().times.heartbeatPeriod = seconds(options().qos.heartbeat_s);
-    e.writer = publisher_->create_datawriter(e.topic, q, nullptr, dds::StatusMask::none());
-    if (e.writer == nullptr) fail("writer of " + std::string(topic_name(t)));
+    for (const auto& partition : writer_partitions(t)) {
+      // A partition is a publisher's QoS: a publisher per routed writer.
+      dds::Publisher* publisher = publisher_;
+      if (!partition.empty()) {
+        dds::PublisherQos pq = dds::PUBLISHER_QOS_DEFAULT;
+        pq.partition().push_back(partition.c_str());
+        publisher = participant_->create_publisher(pq);
+        if (publisher == nullptr) fail("publisher of partition '" + partition + "'");
+      }
+      dds::DataWriter* w =
+          publisher->create_datawriter(e.topic, q, nullptr, dds::StatusMask::none());
+      if (w == nullptr) fail("writer of " + std::string(topic_name(t)));
+      e.writers.push_back(w);
+    }
+  }
+
+  // The subscriber of topic t's reader: the shared one, or for a routed
+  // topic one reading its partitions.
+  dds::Subscriber* subscriber_for(Topic t) {
+    const auto& route = options().routes[static_cast<std::size_t>(t)];
+    if (!route.routed()) return subscriber_;
+    dds::SubscriberQos sq = dds::SUBSCRIBER_QOS_DEFAULT;
+    for (const auto& partition : route.reads) sq.partition().push_back(partition.c_str());
+    dds::Subscriber* sub = participant_->create_subscriber(sq);
+    if (sub == nullptr) fail("subscriber of " + std::string(topic_name(t)));
+    return sub;
   }
 
   // Listener delivery drains on the receive thread. Waitset delivery: the
@@ -215,14 +252,15 @@ class FastDdsBus final : public DdsBus {
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply_qos(q, options().qos[t]);
     auto drain = std::make_shared<Drain<Wire, Domain>>([this](const Domain& d) { deliver(d); });
+    dds::Subscriber* subscriber = subscriber_for(t);
     if (options().delivery == Delivery::listener) {
       e.listener = std::make_unique<DrainListener>([drain](dds::DataReader* r) { (*drain)(r); });
-      e.reader = subscriber_->create_datareader(e.topic, q, e.listener.get(),
-                                                dds::StatusMask::data_available());
+      e.reader = subscriber->create_datareader(e.topic, q, e.listener.get(),
+                                               dds::StatusMask::data_available());
       if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
       return;
     }
-    e.reader = subscriber_->create_datareader(e.topic, q, nullptr, dds::StatusMask::none());
+    e.reader = subscriber->create_datareader(e.topic, q, nullptr, dds::StatusMask::none());
     if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     dds::DataReader* reader = e.reader;
@@ -258,10 +296,10 @@ class FastDdsBus final : public DdsBus {
   }
 
   template <typename Wire, typename PubSub, typename Domain>
-  void send(Endpoint<Wire, PubSub, Domain>& e, const Domain& d) {
+  void send(Endpoint<Wire, PubSub, Domain>& e, const Domain& d, std::size_t writer) {
     Wire w;
     fastdds::to_wire(d, w);
-    if (!e.writer->write(&w)) {
+    if (!e.writers[writer]->write(&w)) {
       const auto n = write_failures_.fetch_add(1) + 1;
       const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
       auto last = last_failure_log_.load();
@@ -301,12 +339,6 @@ class FastDdsBus final : public DdsBus {
       case Topic::status:
         return f(self.status_);
     }
-  }
-
-  const dds::DataWriter* writer_of(Topic t) const {
-    const dds::DataWriter* w = nullptr;
-    visit(*this, t, [&](const auto& e) { w = e.writer; });
-    return w;
   }
 
   const dds::DataReader* reader_of(Topic t) const {

@@ -5,7 +5,11 @@
 // between these domain types and its generated wire types, and calls
 // deliver() from its delivery thread.
 
+#include <array>
+#include <atomic>
 #include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -27,6 +31,22 @@ enum class Delivery {
   waitset,
 };
 
+/// Where the samples of one topic go, by DDS partition. Unrouted (the
+/// default): one writer and one reader in the default partition, and every
+/// reader of the topic gets every sample. Routed: a sample about agent i is
+/// written into partition `partition_of_agent[i]` through this bus's writer
+/// in that partition, and this bus's reader reads only the partitions in
+/// `reads`. Partitions are matched at discovery, so a sample is never sent
+/// to a process that does not read its partition. The status topic is never
+/// routed (its samples name a process, not an agent).
+struct TopicRoute {
+  std::vector<std::string> partition_of_agent;  ///< empty: not routed
+  std::vector<std::string> writes;              ///< partitions this bus writes into, a writer each
+  std::vector<std::string> reads;               ///< partitions its reader reads
+  bool routed() const { return !partition_of_agent.empty(); }
+};
+using Routes = std::array<TopicRoute, kAllTopics.size()>;
+
 struct DdsOptions {
   Delivery delivery = Delivery::listener;
   int domain_id = 0;  ///< 0..232
@@ -35,6 +55,8 @@ struct DdsOptions {
   /// Confine discovery and traffic to loopback with the shipped config/dds
   /// files, unless the user set CYCLONEDDS_URI / FASTRTPS_DEFAULT_PROFILES_FILE.
   bool loopback_only = true;
+  /// Per topic; all unrouted by default.
+  Routes routes{};
 };
 
 class DdsBus : public runtime::Bus {
@@ -42,12 +64,12 @@ class DdsBus : public runtime::Bus {
   DdsBus(std::string vendor, DdsOptions options);
   ~DdsBus() override;
 
-  void publish(const runtime::PoseSample& s) override { write(s); }
-  void publish(const runtime::PredictionSample& s) override { write(s); }
-  void publish(const runtime::CommandSample& s) override { write(s); }
-  void publish(const runtime::ActuationSample& s) override { write(s); }
-  void publish(const runtime::TruthSample& s) override { write(s); }
-  void publish(const runtime::StatusSample& s) override { write(s); }
+  void publish(const runtime::PoseSample& s) override { route(Topic::pose, s); }
+  void publish(const runtime::PredictionSample& s) override { route(Topic::prediction, s); }
+  void publish(const runtime::CommandSample& s) override { route(Topic::command, s); }
+  void publish(const runtime::ActuationSample& s) override { route(Topic::actuation, s); }
+  void publish(const runtime::TruthSample& s) override { route(Topic::truth, s); }
+  void publish(const runtime::StatusSample& s) override { write(s, 0); }
 
   void subscribe(runtime::Handler<runtime::PoseSample> h) override;
   void subscribe(runtime::Handler<runtime::PredictionSample> h) override;
@@ -56,7 +78,8 @@ class DdsBus : public runtime::Bus {
   void subscribe(runtime::Handler<runtime::TruthSample> h) override;
   void subscribe(runtime::Handler<runtime::StatusSample> h) override;
 
-  /// Readers matched by this bus's writer of `topic`, its own reader included.
+  /// Readers matched by this bus's writers of `topic` (summed over its
+  /// partitions when routed), its own reader included.
   virtual int matched_readers(Topic topic) const = 0;
   /// Writers matched by this bus's reader of `topic` (0 if it has none),
   /// including this bus's own writer of that topic.
@@ -73,14 +96,23 @@ class DdsBus : public runtime::Bus {
   const std::string& vendor() const { return vendor_; }
   const DdsOptions& options() const { return options_; }
   const DropCounters& drops() const { return drops_; }
+  /// Samples that publish() could not send: routed, but about an agent
+  /// whose partition this bus has no writer in (or beyond the routes).
+  std::uint64_t unrouted() const { return unrouted_.load(); }
+
+  /// The partitions this bus has a writer in for `topic`, in writer order:
+  /// `routes[topic].writes` when routed, else the one default partition ("").
+  std::vector<std::string> writer_partitions(Topic topic) const;
 
  protected:
-  virtual void write(const runtime::PoseSample& s) = 0;
-  virtual void write(const runtime::PredictionSample& s) = 0;
-  virtual void write(const runtime::CommandSample& s) = 0;
-  virtual void write(const runtime::ActuationSample& s) = 0;
-  virtual void write(const runtime::TruthSample& s) = 0;
-  virtual void write(const runtime::StatusSample& s) = 0;
+  // Writes through this bus's writer number `writer` of the sample's topic
+  // (an index into writer_partitions()).
+  virtual void write(const runtime::PoseSample& s, std::size_t writer) = 0;
+  virtual void write(const runtime::PredictionSample& s, std::size_t writer) = 0;
+  virtual void write(const runtime::CommandSample& s, std::size_t writer) = 0;
+  virtual void write(const runtime::ActuationSample& s, std::size_t writer) = 0;
+  virtual void write(const runtime::TruthSample& s, std::size_t writer) = 0;
+  virtual void write(const runtime::StatusSample& s, std::size_t writer) = 0;
   /// Creates the reader of `topic`; called once, at its first subscription.
   virtual void open_reader(Topic topic) = 0;
 
@@ -99,6 +131,17 @@ class DdsBus : public runtime::Bus {
     std::vector<runtime::Handler<T>> handlers;
     StepWindow window;
   };
+  // The writer of the sample's agent, or counted as unrouted.
+  template <typename T>
+  void route(Topic topic, const T& s) {
+    const auto& slots = writer_of_agent_[static_cast<std::size_t>(topic)];
+    if (slots.empty()) return write(s, 0);
+    if (s.agent < slots.size() && slots[s.agent] >= 0) {
+      return write(s, static_cast<std::size_t>(slots[s.agent]));
+    }
+    note_unrouted(topic, s.agent);
+  }
+  void note_unrouted(Topic topic, std::uint32_t agent);
   template <typename T>
   void add(Topic topic, Slot<T>& slot, runtime::Handler<T> h);
   template <typename T>
@@ -107,6 +150,11 @@ class DdsBus : public runtime::Bus {
   std::string vendor_;
   DdsOptions options_;
   DropCounters drops_;
+  // Per routed topic, agent -> index into routes.writes (-1: none); empty
+  // for an unrouted topic.
+  std::array<std::vector<int>, kAllTopics.size()> writer_of_agent_;
+  std::atomic<std::uint64_t> unrouted_{0};
+  std::atomic<std::int64_t> last_unrouted_log_{0};
   Slot<runtime::PoseSample> pose_;
   Slot<runtime::PredictionSample> prediction_;
   Slot<runtime::CommandSample> command_;

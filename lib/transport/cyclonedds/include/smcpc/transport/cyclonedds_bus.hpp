@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "smcpc/transport/dds_bus.hpp"
 
@@ -53,12 +54,12 @@ class CycloneDdsBus final : public DdsBus {
   std::uint64_t write_failures() const;
 
  protected:
-  void write(const runtime::PoseSample& s) override;
-  void write(const runtime::PredictionSample& s) override;
-  void write(const runtime::CommandSample& s) override;
-  void write(const runtime::ActuationSample& s) override;
-  void write(const runtime::TruthSample& s) override;
-  void write(const runtime::StatusSample& s) override;
+  void write(const runtime::PoseSample& s, std::size_t writer) override;
+  void write(const runtime::PredictionSample& s, std::size_t writer) override;
+  void write(const runtime::CommandSample& s, std::size_t writer) override;
+  void write(const runtime::ActuationSample& s, std::size_t writer) override;
+  void write(const runtime::TruthSample& s, std::size_t writer) override;
+  void write(const runtime::StatusSample& s, std::size_t writer) override;
   void open_reader(Topic topic) override;
 
  private:
@@ -70,7 +71,7 @@ class CycloneDdsBus final : public DdsBus {
   static constexpr std::intptr_t kDeferred = -2;
 
   template <typename T>
-  void write_sample(const T& sample);
+  void write_sample(const T& sample, std::size_t writer);
   template <typename T>
   void create_writer(const DdsOptions& options);
   template <typename T>
@@ -90,7 +91,8 @@ class CycloneDdsBus final : public DdsBus {
 
   std::unique_ptr<cyclonedds::Participant> participant_;
   std::array<Entity, kAllTopics.size()> topics_{};
-  std::array<Entity, kAllTopics.size()> writers_{};
+  // Per topic, a writer per partition of DdsBus::writer_partitions().
+  std::array<std::vector<Entity>, kAllTopics.size()> writers_{};
   // Written by open_reader() on a subscriber's thread, read by
   // matched_writers() and the delivery thread.
   std::array<std::atomic<Entity>, kAllTopics.size()> readers_{};
