@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include "daemon_args.hpp"
 #include "device_service.hpp"
@@ -45,6 +46,36 @@ constexpr const char* kUsage =
     "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
     "first. --stats FILE: the UDP and drop counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
+
+// Which steps each agent was advanced without a frame (its valves closed,
+// or u = 0), the first kLog of them: the --stats "missing_step_log".
+class MissingSteps {
+ public:
+  static constexpr std::size_t kLog = 1000;
+  explicit MissingSteps(std::size_t agents) : seen_(agents, 0), log_(agents) {}
+  // After advancing step k: the agents whose missing count went up.
+  template <typename Core>
+  void note(const Core& plant, runtime::Step k) {
+    for (std::size_t a = 0; a < seen_.size(); ++a) {
+      const auto n = plant.counters(a).missing_steps;
+      if (n != seen_[a] && log_[a].size() < kLog) log_[a].push_back(k);
+      seen_[a] = n;
+    }
+  }
+  void write(runtime::JsonWriter& json, const config::Scenario& scenario) const {
+    json.key("missing_step_log").begin_object();
+    for (std::size_t a = 0; a < log_.size(); ++a) {
+      json.key(scenario.agents[a].name).begin_array();
+      for (const auto k : log_[a]) json.value(static_cast<long long>(k));
+      json.end_array();
+    }
+    json.end_object();
+  }
+
+ private:
+  std::vector<std::uint64_t> seen_;
+  std::vector<std::vector<runtime::Step>> log_;
+};
 
 // What differs between the two plants.
 struct Table {
@@ -144,6 +175,7 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
     return 0;
 
   service::StepClock clock(scenario->timing.sample_time, 0.0, args.epoch, args.seconds);
+  MissingSteps missing(plant.agents());
   const long steps = scenario->timing.steps();
   long advanced = 0;
   std::string reason = "the scenario ended";
@@ -161,6 +193,7 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
     if (k > 0) {
       for (const auto& f : Model::advance(plant, k - 1)) link.send(f, sensor);
       ++advanced;
+      missing.note(plant, k - 1);
     }
     if (k == steps) break;
     for (const auto& f : plant.capture(k)) link.send(f, sensor);
@@ -186,6 +219,7 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
           json.field(scenario->agents[a].name, static_cast<long>(plant.counters(a).missing_steps));
         }
         json.end_object();
+        missing.write(json, *scenario);
         json.key(std::string(Model::kInput) + "_frames").begin_object();
         for (std::size_t v = 0; v < kVerdicts; ++v) json.field(Model::kVerdicts[v], verdicts[v]);
         json.end_object();

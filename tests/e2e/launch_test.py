@@ -167,6 +167,28 @@ def stats(out, name):
         return json.load(f)
 
 
+def valves_closed_meanwhile(out, steps):
+    """In every step the plant advanced abs2 without a valve frame, the
+    force and torque the table applied to it (trajectory.csv's fx, fy,
+    torque: what moved the body, less the disturbance) were nil: its valves
+    were closed. And before the first of those, its valves were working."""
+    rows = {}
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        header = f.readline().strip().split(",")
+        for line in f:
+            r = dict(zip(header, line.strip().split(",")))
+            if r["agent"] == "abs2":
+                rows[int(r["step"])] = r
+    worst = max(max(abs(float(rows[k][c])) for c in ("fx", "fy", "torque")) for k in steps)
+    print(f"abs2 without valve frames in steps {steps[0]}..{steps[-1]} ({len(steps)} steps): "
+          f"largest |force| or |torque| applied {worst:.3g}")
+    if worst > 1e-9:
+        fail(f"abs2's valves were not closed while its gateway was down: {worst}")
+    before = [k for k in range(max(0, steps[0] - 20), steps[0]) if k in rows]
+    if not any(abs(float(rows[k]["fx"])) + abs(float(rows[k]["fy"])) > 1e-3 for k in before):
+        fail("abs2's valves were not working before its gateway was killed either")
+
+
 def start_stall_probe(path, seconds):
     """The machine-stall probe (stall_probe.py), at a realtime priority above
     every process of the run when this user may set one."""
@@ -377,6 +399,7 @@ def main():
         print("plant: periods without a valve frame:", missing)
         if missing["abs2"] < 1 or missing["abs1"] != 0 or missing["abs3"] != 0:
             fail(f"expected missing valve frames for abs2 only: {missing}")
+        valves_closed_meanwhile(out, stats(out, "plant")["missing_step_log"]["abs2"])
     elif CASE == "bad-config":
         bad = os.path.join(WORK, "bad.yaml")
         with open(example) as f:

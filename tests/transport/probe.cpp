@@ -171,8 +171,10 @@ int timeout(const std::string& what) {
 
 int run_pub(transport::DdsBus& bus, const Args& a) {
   std::atomic<bool> acked{false};
+  std::atomic<bool> sub_ready{false};
   bus.subscribe(runtime::Handler<runtime::StatusSample>([&](const runtime::StatusSample& s) {
     if (s.process == "probe-sub-done" && s.step == a.count) acked.store(true);
+    if (s.process == "probe-sub-ready") sub_ready.store(true);
   }));
   for (transport::Topic t : transport::kAllTopics) {
     // Our own status reader (for the acknowledgement) matches our status
@@ -187,6 +189,13 @@ int run_pub(transport::DdsBus& bus, const Args& a) {
   if (!wait_until([&] { return bus.matched_writers(transport::Topic::status) >= 2; },
                   a.timeout_s)) {
     return timeout("the subscriber's status writer");
+  }
+  // Matching is asymmetric: our writers can see the subscriber's readers
+  // before those readers know our writers, and a volatile reader drops what
+  // arrives meanwhile (seen between the vendors under load). So publish only
+  // once the subscriber says that its readers have matched us.
+  if (!wait_until([&] { return sub_ready.load(); }, a.timeout_s)) {
+    return timeout("the subscriber's readers to match (its probe-sub-ready)");
   }
   for (int i = 0; i < a.count && !g_stop.load(); ++i) {
     bus.publish(pose(i));
@@ -222,6 +231,23 @@ int run_sub(transport::DdsBus& bus, const Args& a) {
   bus.subscribe(runtime::Handler<runtime::StatusSample>([&](const auto& s) {
     if (s.process.rfind("probe-data-", 0) == 0) statuses(s, static_cast<int>(s.step));
   }));
+  // Every reader has matched the publisher's writer (and ours): say so,
+  // repeatedly, until the first sample shows that the publisher heard it.
+  for (transport::Topic t : transport::kAllTopics) {
+    if (!wait_until([&] { return bus.matched_writers(t) >= 2; }, a.timeout_s)) {
+      return timeout("the publisher's writer of " + std::string(transport::topic_name(t)));
+    }
+  }
+  const bool heard = wait_until(
+      [&] {
+        if (poses.count() > 0 || g_stop.load()) return true;
+        bus.publish(runtime::StatusSample{"probe-sub-ready", 0,
+                                          runtime::StatusSample::State::running, 0, 0, 0, 0.0});
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        return false;
+      },
+      a.timeout_s);
+  if (!heard) return timeout("the first sample after probe-sub-ready");
   auto all = [&] {
     return poses.count() >= a.count && predictions.count() >= a.count &&
            commands.count() >= a.count && actuations.count() >= a.count &&

@@ -86,7 +86,14 @@ void read_launch_sections(Reader& r, const Cursor* hosts, const Cursor* launch,
     if (const std::optional<MapView> v = r.map(*c, kProcessKinds)) {
       for (std::string_view kind : kProcessKinds) {
         if (const Cursor* e = v->find(kind)) {
-          read_restart(r, *e, s.launch.restart[std::string(kind)]);
+          RestartConfig& restart = s.launch.restart[std::string(kind)];
+          read_restart(r, *e, restart);
+          if (restart.policy == RestartPolicy::on_failure && s.timing.clock == Clock::lockstep) {
+            r.fail(*e,
+                   "expected never: restarts need timing.clock: realtime (a restarted lockstep "
+                   "process would start again from step 0 while the others wait at the step "
+                   "they reached)");
+          }
         }
       }
     }

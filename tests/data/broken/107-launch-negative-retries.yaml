@@ -1,6 +1,6 @@
 # expect: 10:47: expected an integer in 0..1000
 name: broken
-timing: {sample_time: 0.2, duration: 10}
+timing: {sample_time: 0.2, duration: 10, clock: realtime}
 clouds:
   - {name: cloud-a, intra_delay: 1, agents: [abs1]}
 agents:

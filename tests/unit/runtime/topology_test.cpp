@@ -123,7 +123,7 @@ TEST(LaunchConfig, RestartPoliciesAndTimesAreRead) {
   const auto s =
       paper({"launch.restart={actuator-gateway: {policy: on-failure, retries: 2, "
              "backoff: 0.25}, cloud-node: never}",
-             "launch.grace_period=2", "launch.wait_report=1.5"});
+             "launch.grace_period=2", "launch.wait_report=1.5", "timing.clock=realtime"});
   const auto& r = s.launch.restart.at("actuator-gateway");
   EXPECT_EQ(r.policy, config::RestartPolicy::on_failure);
   EXPECT_EQ(r.retries, 2);

@@ -25,8 +25,8 @@ const char* process_kind_name(ProcessKind kind) noexcept;
 /// process reads only the partitions of the agents it uses (a cloud node its
 /// agents' poses and its agents' neighbours' predictions; a gateway its
 /// agents' commands and poses). Without it every cloud node and gateway
-/// would receive every agent's samples: at 300 agents on 10 clouds, about
-/// 12,000 deliveries a step instead of about 2,000.
+/// would receive every agent's samples: for tools/bench-launch's ring of 300
+/// agents on 10 clouds, 12,000 deliveries a step instead of 1,800.
 bool routed(SampleKind topic) noexcept;
 
 /// One process's partitions of one routed topic.
