@@ -40,7 +40,8 @@ constexpr const char* kUsage =
     "peer of the run, then sends step k once its commands are in. realtime: step k at\n"
     "--epoch E + kT + T/4 (E: wall-clock s since 1970, shared by every process of a\n"
     "run; default: its start), until timing.duration, --seconds or SIGINT/SIGTERM;\n"
-    "--await-peers waits for the peers first. --stats FILE: counters as JSON at exit.\n\n"
+    "--await-peers waits for the peers first and, without --epoch, takes the plant's\n"
+    "epoch. --stats FILE: counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
 // The agents of --gateway NAME (a process of the topology), or the --agent
@@ -187,7 +188,9 @@ int run(const service::DaemonArgs& args) {
       if (table) needs.push_back({runtime::SampleKind::pose, id, k});
     }
   };
-  service::StepClock clock(scenario->timing.sample_time, 0.25, args.epoch, args.seconds);
+  const auto epoch = member.start_epoch(args.epoch, args.await_peers);
+  if (!epoch && service::stop_requested()) return 0;
+  service::StepClock clock(scenario->timing.sample_time, 0.25, epoch, args.seconds);
   const long steps = scenario->timing.steps();
   long ran = 0;
   std::string reason = "the scenario ended";

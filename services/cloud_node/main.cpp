@@ -39,7 +39,8 @@ constexpr const char* kUsage =
     "run has matched, then computes each step as soon as its inputs are there.\n"
     "realtime: each step at --epoch E + kT + 3T/4 (E: wall-clock s since 1970, shared\n"
     "by every process of a run; default: its start) with what has arrived;\n"
-    "--await-peers waits for the peers first. --stats FILE: counters as JSON at exit.\n\n"
+    "--await-peers waits for the peers first and, without --epoch, takes the plant's\n"
+    "epoch. --stats FILE: counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
 struct Hosted {
@@ -103,7 +104,9 @@ int run(const service::DaemonArgs& args) {
 
   const long steps = scenario->timing.steps();
   std::optional<service::StepClock> clock;
-  if (!lockstep) clock.emplace(scenario->timing.sample_time, 0.75, args.epoch, args.seconds);
+  const auto epoch = member.start_epoch(args.epoch, args.await_peers);
+  if (!epoch && service::stop_requested()) return 0;
+  if (!lockstep) clock.emplace(scenario->timing.sample_time, 0.75, epoch, args.seconds);
   // Realtime: the latency of every link into this node against its budget
   // (link_latency.hpp). Senders tick at T/2 (sensor gateway) and 3T/4
   // (cloud nodes); this node releases at 3T/4 of step j + delay.

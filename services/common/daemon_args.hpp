@@ -19,10 +19,11 @@ struct DaemonArgs {
   std::optional<std::string> stats;    ///< --stats FILE: counters as JSON at exit
   std::optional<double> seconds;       ///< --seconds S: stop after S wall seconds
   /// --epoch E: step 0 starts at E [s since 1970, UTC, CLOCK_REALTIME], shared
-  /// by every process of a run (the launcher sets it); default: at start.
+  /// by every process of a run; default: agreed with the peers when
+  /// --await-peers (RunMember::agree_epoch), else at start.
   std::optional<double> epoch;
   /// --await-peers: in realtime too, wait until every peer of the run has
-  /// matched before step 0 (lockstep always does).
+  /// matched before step 0 (lockstep always does), then agree on the epoch.
   bool await_peers = false;
   bool help = false;
 };

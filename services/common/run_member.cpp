@@ -78,6 +78,7 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
   queued_->subscribe(
       runtime::Handler<runtime::StatusSample>([this](const runtime::StatusSample& s) {
         if (s.state != runtime::StatusSample::State::starting) ready_.insert(s.process);
+        if (s.epoch_s > 0.0) epoch_seen_ = s.epoch_s;
       }));
 }
 
@@ -162,6 +163,54 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
   spdlog::info("{}: every peer matched and ready after {:.3f} s (over {})", self_->id,
                std::chrono::duration<double>(Clock::now() - start).count(), dds_->vendor());
   return true;
+}
+
+std::optional<double> RunMember::start_epoch(std::optional<double> given, bool awaited_peers,
+                                             const std::function<void()>& idle) {
+  if (scenario_.timing.clock == config::Clock::lockstep || !awaited_peers) return given;
+  return agree_epoch(given, idle);
+}
+
+std::optional<double> RunMember::agree_epoch(std::optional<double> given,
+                                             const std::function<void()>& idle) {
+  using Clock = std::chrono::steady_clock;
+  queued_->drain();
+  if (given) {
+    status_.epoch_s = *given;
+  } else if (self_->kind == runtime::ProcessKind::plant) {
+    const double now =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    status_.epoch_s = epoch_seen_ > 0.0 ? epoch_seen_ : now + 0.5 + scenario_.timing.sample_time;
+    spdlog::info("{}: {} the run's epoch {:.6f} ({:.3f} s from now)", self_->id,
+                 epoch_seen_ > 0.0 ? "keeps" : "chose", status_.epoch_s, status_.epoch_s - now);
+  } else {
+    const auto start = Clock::now();
+    auto next_report = start + std::chrono::duration<double>(scenario_.launch.wait_report);
+    const auto deadline = start + std::chrono::duration<double>(scenario_.launch.start_timeout);
+    while (epoch_seen_ <= 0.0) {
+      if (stop_requested()) return std::nullopt;
+      const auto now = Clock::now();
+      if (now >= deadline) {
+        throw std::runtime_error(fmt::format(
+            "{}: no epoch from the plant within launch.start_timeout = {} s (give --epoch, or "
+            "start the plant with --await-peers)",
+            self_->id, scenario_.launch.start_timeout));
+      }
+      if (now >= next_report) {
+        spdlog::warn("{}: waiting for the run's epoch from the plant", self_->id);
+        next_report = now + std::chrono::duration<double>(scenario_.launch.wait_report);
+      }
+      if (idle) {
+        idle();
+      } else {
+        queued_->wait_for_arrival(std::chrono::milliseconds(2));
+      }
+      queued_->drain();
+    }
+    status_.epoch_s = epoch_seen_;
+  }
+  report(-1, runtime::StatusSample::State::running, true);
+  return status_.epoch_s;
 }
 
 void RunMember::report(runtime::Step step, runtime::StatusSample::State state, bool force) {

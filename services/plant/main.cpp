@@ -44,7 +44,8 @@ constexpr const char* kUsage =
     "once every agent's frame for it is in. realtime: one period T per step from --epoch\n"
     "E [s since 1970] (shared by every process of a run; default: its start), until\n"
     "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
-    "first. --stats FILE: the UDP and drop counters as JSON at exit.\n\n"
+    "first and then, without --epoch, chooses the run's epoch (0.5 s + T ahead) and\n"
+    "announces it on status. --stats FILE: the UDP and drop counters as JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
 // Which steps each agent was advanced without a frame (its valves closed,
@@ -174,7 +175,10 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
       !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
     return 0;
 
-  service::StepClock clock(scenario->timing.sample_time, 0.0, args.epoch, args.seconds);
+  const auto epoch = member.start_epoch(args.epoch, args.await_peers,
+                                        [&] { link.pump(std::chrono::milliseconds(2)); });
+  if (!epoch && service::stop_requested()) return 0;
+  service::StepClock clock(scenario->timing.sample_time, 0.0, epoch, args.seconds);
   MissingSteps missing(plant.agents());
   const long steps = scenario->timing.steps();
   long advanced = 0;

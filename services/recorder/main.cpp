@@ -30,7 +30,8 @@ constexpr const char* kUsage =
     "`smcpc simulate` does, once every step of every agent has arrived. Prints a\n"
     "progress line about once a second. lockstep: waits until every peer has matched\n"
     "first (realtime: with --await-peers). realtime: stops waiting 5 s after the last\n"
-    "step is due from --epoch E; --seconds S bounds the whole run.\n\n"
+    "step is due from --epoch E (with --await-peers and no --epoch: the plant's);\n"
+    "--seconds S bounds the whole run.\n\n"
     "exit codes: 0 every row recorded and written, 1 rows missing or failed,\n"
     "2 usage or configuration error\n";
 
@@ -60,6 +61,8 @@ int run(const service::DaemonArgs& args) {
       [&](const runtime::StatusSample& s) { status[s.process] = s; }));
   const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
   if ((lockstep || args.await_peers) && !member.await_peers()) return 1;
+  const auto run_epoch = member.start_epoch(args.epoch, args.await_peers);
+  if (!run_epoch && service::stop_requested()) return 1;
 
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
@@ -77,7 +80,7 @@ int run(const service::DaemonArgs& args) {
   if (!lockstep) {
     const double wall_now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    const double epoch = args.epoch.value_or(wall_now);
+    const double epoch = run_epoch.value_or(wall_now);
     const double end = epoch + static_cast<double>(steps + 1) * scenario->timing.sample_time + 5.0;
     give_up = started + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(end - wall_now));

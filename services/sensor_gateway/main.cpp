@@ -33,7 +33,8 @@ constexpr const char* kUsage =
     "frame of step k is in. realtime: step k at --epoch E + kT + T/2 (E: wall-clock s\n"
     "since 1970, shared by every process of a run; default: its start), until\n"
     "timing.duration, --seconds or SIGINT/SIGTERM; --await-peers waits for the peers\n"
-    "first. --stats FILE: counters as JSON at exit.\n\n"
+    "first and, without --epoch, takes the plant's epoch. --stats FILE: counters as\n"
+    "JSON at exit.\n\n"
     "exit codes: 0 ran and stopped cleanly, 1 failed, 2 usage or configuration error\n";
 
 int run(const service::DaemonArgs& args) {
@@ -71,7 +72,10 @@ int run(const service::DaemonArgs& args) {
       !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
     return 0;
 
-  service::StepClock clock(scenario->timing.sample_time, 0.5, args.epoch, args.seconds);
+  const auto epoch = member.start_epoch(args.epoch, args.await_peers,
+                                        [&] { link.pump(std::chrono::milliseconds(2)); });
+  if (!epoch && service::stop_requested()) return 0;
+  service::StepClock clock(scenario->timing.sample_time, 0.5, epoch, args.seconds);
   const long steps = scenario->timing.steps();
   long published = 0, ran = 0;
   std::string reason = "the scenario ended";

@@ -170,9 +170,6 @@ int run_launch(int argc, char** argv) {
   const auto shm_before = launch::fastdds_shm_leftovers();
   const auto bin = own_directory();
   const bool realtime = scenario->timing.clock == config::Clock::realtime;
-  // Realtime: step 0 a little after every process has had time to start
-  // and match; a process that matches later misses the first steps.
-  const double epoch = unix_now() + 2.0 + scenario->timing.sample_time;
   ConsoleFilter filter;
   std::ostream console(&filter);
   service::install_stop_handlers();
@@ -208,9 +205,11 @@ int run_launch(int argc, char** argv) {
             std::filesystem::path(launch::log_file_name(p->id)).replace_extension(".json"))
                .string()});
     }
-    if (realtime) {
-      spec.argv.insert(spec.argv.end(), {"--epoch", fmt::format("{:.6f}", epoch), "--await-peers"});
-    }
+    // Realtime: every process waits for its peers, then the plant chooses
+    // the epoch (step 0) and the others take it from its status
+    // (RunMember::agree_epoch), so step 0 comes after everyone is ready
+    // however long the start took, on every host alike.
+    if (realtime) spec.argv.push_back("--await-peers");
     spec.restart = restart_policy(*scenario, p->kind);
     spec.stop_order = p->stop_order;
     supervisor.start(spec);

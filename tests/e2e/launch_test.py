@@ -189,29 +189,43 @@ def valves_closed_meanwhile(out, steps):
         fail("abs2's valves were not working before its gateway was killed either")
 
 
-def start_stall_probe(path, seconds):
-    """The machine-stall probe (stall_probe.py), at a realtime priority above
-    every process of the run when this user may set one."""
-    probe = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                          "stall_probe.py"), str(seconds), path]
-    fifo = subprocess.run(["chrt", "-f", "90", "true"], capture_output=True).returncode == 0
-    return subprocess.Popen((["chrt", "-f", "90"] if fifo else []) + probe)
+class StallProbes:
+    """The machine-stall probes (stall_probe.py), one pinned to each CPU, at a
+    realtime priority above every process of the run when this user may set
+    one."""
 
+    def __init__(self, path, seconds):
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "stall_probe.py")
+        fifo = subprocess.run(["chrt", "-f", "90", "true"], capture_output=True).returncode == 0
+        self.paths = [f"{path}.cpu{cpu}" for cpu in sorted(os.sched_getaffinity(0))]
+        self.procs = [subprocess.Popen((["chrt", "-f", "90"] if fifo else []) +
+                                       [sys.executable, script, str(seconds), p, str(cpu)])
+                      for cpu, p in zip(sorted(os.sched_getaffinity(0)), self.paths)]
 
-def machine_stalls(path):
-    """(start, end) unix times of the stalls the probe saw; none unless it ran
-    at FIFO priority (at normal priority the run itself could delay it)."""
-    with open(path) as f:
-        lines = f.read().split("\n")
-    if lines[0] != "policy fifo":
-        print("stall probe: not at a realtime priority, so no miss is put down to the machine")
-        return []
-    stalls = []
-    for line in lines[1:]:
-        if line:
-            end, ms = map(float, line.split())
-            stalls.append((end - ms / 1e3 - 0.001, end))
-    return stalls
+    def stop(self):
+        for p in self.procs:
+            p.terminate()
+        for p in self.procs:
+            p.wait(timeout=10)
+
+    def stalls(self):
+        """(start, end) unix times of the stalls any CPU's probe saw; none
+        unless they all ran at FIFO priority (at normal priority the run
+        itself could delay them). A process of the run may have been on the
+        CPU that stalled, so a stall of either counts."""
+        stalls = []
+        for path in self.paths:
+            with open(path) as f:
+                lines = f.read().split("\n")
+            if lines[0] != "policy fifo":
+                print("stall probe: not at a realtime priority, so nothing is put down to the "
+                      "machine")
+                return []
+            for line in lines[1:]:
+                if line:
+                    end, ms = map(float, line.split())
+                    stalls.append((end - ms / 1e3 - 0.001, end))
+        return stalls
 
 
 def stalled(stalls, begin, end):
@@ -304,16 +318,14 @@ def main():
         # come within 5 cm (smcpc simulate of the same file, lockstep).
         sets = common_sets(40, "realtime") + vendor_sets("cyclonedds") + [
             "--set", "timing.sample_time=0.05"]
-        probe_file = os.path.join(WORK, "stalls.txt")
-        probe = start_stall_probe(probe_file, 300)
+        probes = StallProbes(os.path.join(WORK, "stalls"), 300)
         try:
             p = launch(example, sets, out)
         finally:
-            probe.terminate()
-            probe.wait(timeout=10)
+            probes.stop()
         if p.returncode != 0:
             fail("the realtime run did not complete")
-        stalls = machine_stalls(probe_file)
+        stalls = probes.stalls()
         check_deadlines(out, stalls, 0.05)
         for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
             links = stats(out, node)["links"]

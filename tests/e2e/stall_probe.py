@@ -2,13 +2,14 @@
 """Stalls of the machine itself, for telling them apart from deadline misses
 of smcpc in the realtime end-to-end test.
 
-usage: stall_probe.py SECONDS OUT_FILE
+usage: stall_probe.py SECONDS OUT_FILE CPU
 
-Sleeps 1 ms at a time for at most SECONDS and writes one line per wake-up
+Pinned to CPU, sleeps 1 ms at a time for at most SECONDS and writes one line per wake-up
 that came more than 2 ms late: "<unix time of the wake-up> <ms late>". Run
 at a realtime priority above every process of the run (chrt -f), a late
-wake-up is a stall of the whole machine (the virtual machine not scheduled,
-the kernel busy), which no process of the run can cause or avoid. The first
+wake-up is a stall of the whole machine (this virtual CPU not scheduled by the
+host, the kernel busy), which no process of the run can cause or avoid. One
+probe per CPU: a virtual CPU can stall while the other runs on. The first
 line says which scheduling policy the probe got: "policy fifo" or "policy
 other".
 """
@@ -16,7 +17,8 @@ import os
 import sys
 import time
 
-seconds, out_path = float(sys.argv[1]), sys.argv[2]
+seconds, out_path, cpu = float(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+os.sched_setaffinity(0, {cpu})
 policy = "fifo" if os.sched_getscheduler(0) == os.SCHED_FIFO else "other"
 with open(out_path, "w") as out:
     out.write(f"policy {policy}\n")

@@ -241,8 +241,8 @@ int run_sub(transport::DdsBus& bus, const Args& a) {
   const bool heard = wait_until(
       [&] {
         if (poses.count() > 0 || g_stop.load()) return true;
-        bus.publish(runtime::StatusSample{"probe-sub-ready", 0,
-                                          runtime::StatusSample::State::running, 0, 0, 0, 0.0});
+        bus.publish(runtime::StatusSample{
+            "probe-sub-ready", 0, runtime::StatusSample::State::running, 0, 0, 0, 0.0, 0.0});
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         return false;
       },
@@ -275,7 +275,7 @@ int run_sub(transport::DdsBus& bus, const Args& a) {
   for (int n = 0; n < 10 && !g_stop.load(); ++n) {
     bus.publish(runtime::StatusSample{"probe-sub-done", a.count,
                                       runtime::StatusSample::State::stopping, 0, 0,
-                                      bus.drops().total(), 0.0});
+                                      bus.drops().total(), 0.0, 0.0});
     std::this_thread::sleep_for(50ms);
   }
   std::printf(

@@ -90,7 +90,7 @@ std::optional<DropReason> check(const runtime::TruthSample& s, const SampleLimit
 
 std::optional<DropReason> check(const runtime::StatusSample& s, const SampleLimits&) {
   if (s.process.empty() || s.process.size() > 128) return DropReason::bad_length;
-  if (!finite(s.latency_s)) return DropReason::non_finite;
+  if (!finite(s.latency_s) || !finite(s.epoch_s)) return DropReason::non_finite;
   return std::nullopt;
 }
 

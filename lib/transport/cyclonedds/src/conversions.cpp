@@ -83,6 +83,7 @@ smcpc_msg_StatusSample to_wire(const runtime::StatusSample& s) {
   w.late_samples = s.late_samples;
   w.dropped_samples = s.dropped_samples;
   w.latency_s = s.latency_s;
+  w.epoch_s = s.epoch_s;
   return w;
 }
 
@@ -144,6 +145,7 @@ runtime::StatusSample from_wire(const smcpc_msg_StatusSample& w) {
   s.late_samples = w.late_samples;
   s.dropped_samples = w.dropped_samples;
   s.latency_s = w.latency_s;
+  s.epoch_s = w.epoch_s;
   return s;
 }
 

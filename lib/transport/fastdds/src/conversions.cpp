@@ -51,6 +51,7 @@ void to_wire(const runtime::StatusSample& in, msg::StatusSample& out) {
   out.late_samples(in.late_samples);
   out.dropped_samples(in.dropped_samples);
   out.latency_s(in.latency_s);
+  out.epoch_s(in.epoch_s);
 }
 
 void from_wire(const msg::PoseSample& in, runtime::PoseSample& out) {
@@ -99,6 +100,7 @@ void from_wire(const msg::StatusSample& in, runtime::StatusSample& out) {
   out.late_samples = in.late_samples();
   out.dropped_samples = in.dropped_samples();
   out.latency_s = in.latency_s();
+  out.epoch_s = in.epoch_s();
 }
 
 }  // namespace smcpc::transport::fastdds

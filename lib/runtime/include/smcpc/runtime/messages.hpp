@@ -72,6 +72,10 @@ struct StatusSample {
   std::uint64_t late_samples = 0;
   std::uint64_t dropped_samples = 0;  ///< malformed input dropped at the boundary
   double latency_s = 0.0;             ///< newest measured link latency [s]
+  /// Realtime: the run's step 0 [s since 1970], once agreed (the plant
+  /// chooses it after the start barrier; see services/common/run_member.hpp);
+  /// 0 until then and in lockstep.
+  double epoch_s = 0.0;
 };
 
 }  // namespace smcpc::runtime
