@@ -225,7 +225,14 @@ class StallProbes:
                 if line:
                     end, ms = map(float, line.split())
                     stalls.append((end - ms / 1e3 - 0.001, end))
-        return stalls
+        # The union: a moment both CPUs stalled counts once.
+        merged = []
+        for b, e in sorted(stalls):
+            if merged and b <= merged[-1][1]:
+                merged[-1] = (merged[-1][0], max(merged[-1][1], e))
+            else:
+                merged.append((b, e))
+        return merged
 
 
 def stalled(stalls, begin, end):
@@ -253,9 +260,9 @@ def check_late_samples(name, link, stalls):
 def check_deadlines(out, stalls, period):
     """No deadline miss, except where the whole machine stalled: a miss
     (a step begun more than T/2 after it was due) counts as the machine's
-    when, less the stalls the probe saw between due and begun, the step would
+    when, less the stalls the probes saw between due and begun, the step would
     have begun within T/2."""
-    print(f"machine stalls over 2 ms seen by the probe: {len(stalls)}, longest "
+    print(f"machine stalls over 2 ms seen by the probes: {len(stalls)}, longest "
           f"{max((e - b for b, e in stalls), default=0) * 1e3:.1f} ms")
     unexplained = []
     for f in sorted(os.listdir(os.path.join(out, "stats"))):
