@@ -174,7 +174,7 @@ int run(const service::DaemonArgs& args) {
   }
   spdlog::info("actuator_gateway: listening on {}, valve frames to the boards of {}",
                devices::to_string(link.local_endpoint()), names);
-  if ((lockstep || args.await_peers) && !member.await_peers()) return 0;
+  if (!member.start(args.await_peers, args.epoch)) return 0;
 
   // Lockstep: step k needs each agent's command for step k (computed a_i
   // steps before; none before a_i) and, table, its pose of k (see above).
@@ -188,9 +188,7 @@ int run(const service::DaemonArgs& args) {
       if (table) needs.push_back({runtime::SampleKind::pose, id, k});
     }
   };
-  const auto epoch = member.start_epoch(args.epoch, args.await_peers);
-  if (!epoch && service::stop_requested()) return 0;
-  service::StepClock clock(scenario->timing.sample_time, 0.25, epoch, args.seconds);
+  service::StepClock clock(scenario->timing.sample_time, 0.25, member.epoch(), args.seconds);
   const long steps = scenario->timing.steps();
   long ran = 0;
   std::string reason = "the scenario ended";

@@ -100,13 +100,11 @@ int run(const service::DaemonArgs& args) {
   for (const auto& h : hosted) names += (names.empty() ? "" : ", ") + h.plan.name;
   log->info("hosting {} controller(s): {} over {}", hosted.size(), names, member.vendor());
   const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
-  if ((lockstep || args.await_peers) && !member.await_peers()) return 0;
+  if (!member.start(args.await_peers, args.epoch)) return 0;
 
   const long steps = scenario->timing.steps();
   std::optional<service::StepClock> clock;
-  const auto epoch = member.start_epoch(args.epoch, args.await_peers);
-  if (!epoch && service::stop_requested()) return 0;
-  if (!lockstep) clock.emplace(scenario->timing.sample_time, 0.75, epoch, args.seconds);
+  if (!lockstep) clock.emplace(scenario->timing.sample_time, 0.75, member.epoch(), args.seconds);
   // Realtime: the latency of every link into this node against its budget
   // (link_latency.hpp). Senders tick at T/2 (sensor gateway) and 3T/4
   // (cloud nodes); this node releases at 3T/4 of step j + delay.

@@ -68,9 +68,10 @@ bool StepClock::wait_for_step(runtime::Step k, const std::function<void(Clock::d
     }
     if (now >= due) {
       wait(Clock::duration::zero());  // what is queued, even when behind
-      const double late_ms = std::chrono::duration<double, std::milli>(Clock::now() - due).count();
+      const auto late = Clock::now() - due;
+      const double late_ms = std::chrono::duration<double, std::milli>(late).count();
       max_late_ms_ = std::max(max_late_ms_, late_ms);
-      if (Clock::now() - due > period_ / 2) {
+      if (late > period_ / 2) {
         ++misses_;
         if (miss_log_.size() < kMissLog) {
           miss_log_.push_back({k, unix_time(due), late_ms});

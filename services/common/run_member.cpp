@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -45,9 +44,7 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
     outside_.vendor = scenario.transport.vendor;
     // Boards the topology does not group: read every partition of what a
     // gateway reads, and keep what is for these boards.
-    std::vector<std::string> every = topology_.agent_partition;
-    std::sort(every.begin(), every.end());
-    every.erase(std::unique(every.begin(), every.end()), every.end());
+    const auto every = runtime::every_partition(topology_);
     for (std::size_t k = 0; k < runtime::kSampleKinds; ++k) {
       if (runtime::routed(static_cast<runtime::SampleKind>(k)))
         outside_.partitions[k].reads = every;
@@ -165,10 +162,15 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
   return true;
 }
 
-std::optional<double> RunMember::start_epoch(std::optional<double> given, bool awaited_peers,
-                                             const std::function<void()>& idle) {
-  if (scenario_.timing.clock == config::Clock::lockstep || !awaited_peers) return given;
-  return agree_epoch(given, idle);
+bool RunMember::start(bool wait_for_peers, std::optional<double> given_epoch,
+                      const std::function<void()>& idle) {
+  const bool lockstep = scenario_.timing.clock == config::Clock::lockstep;
+  epoch_ = given_epoch;
+  if (!lockstep && !wait_for_peers) return true;
+  if (!await_peers(idle)) return false;
+  if (lockstep) return true;
+  epoch_ = agree_epoch(given_epoch, idle);
+  return epoch_.has_value();
 }
 
 std::optional<double> RunMember::agree_epoch(std::optional<double> given,

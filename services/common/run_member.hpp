@@ -59,20 +59,14 @@ class RunMember {
   /// that started earlier are taken and acknowledged).
   bool await_peers(const std::function<void()>& idle = {});
 
-  /// Realtime, after await_peers(): the run's epoch (step 0) [s since 1970].
-  /// `given` (--epoch) when set; else the plant chooses it, 0.5 s + T after
-  /// its barrier completed (time for the others to hear it), unless a status already carries one (a
-  /// plant restarted in a run keeps the run's), and every other process takes it from the plant's
-  /// status (bounded by launch.start_timeout; a restarted process gets it from any running peer).
-  /// Every status this process sends afterwards carries it. Empty on a stop signal.
-  std::optional<double> agree_epoch(std::optional<double> given,
-                                    const std::function<void()>& idle = {});
-
-  /// The epoch of this process's StepClock: agree_epoch() in realtime when
-  /// it awaited its peers (--await-peers), else `given` (--epoch; empty: its
-  /// own start). Empty also on a stop signal (check stop_requested()).
-  std::optional<double> start_epoch(std::optional<double> given, bool awaited_peers,
-                                    const std::function<void()>& idle = {});
+  /// Before step 0: the start barrier (await_peers()) in lockstep, and in
+  /// realtime when `wait_for_peers` (--await-peers); then, realtime, the
+  /// epoch of this process's StepClock: agree_epoch() when it waited,
+  /// else `given_epoch` (--epoch; empty: its own start). False on a stop
+  /// signal. epoch() holds the result.
+  bool start(bool wait_for_peers, std::optional<double> given_epoch,
+             const std::function<void()>& idle = {});
+  std::optional<double> epoch() const { return epoch_; }
 
   /// Publishes this process's status: at most every 200 ms, and always
   /// when `force` (start, end, failure).
@@ -97,6 +91,17 @@ class RunMember {
   std::chrono::steady_clock::time_point last_report_{};
   std::set<std::string> ready_;  // processes that passed phase 1 (status seen)
   double epoch_seen_ = 0.0;      // the epoch some status carried, 0 before any
+  std::optional<double> epoch_;  // start()'s
+
+  // Realtime, after await_peers(): the run's epoch (step 0) [s since
+  // 1970]. `given` (--epoch) when set; else the plant chooses it 0.5 s + T
+  // ahead (time for the others to hear it), unless a status already
+  // carries one (a plant restarted in a run keeps the run's), and every
+  // other process takes it from the statuses (bounded by
+  // launch.start_timeout; a restarted process from any running peer's).
+  // Every status sent afterwards carries it. Empty on a stop signal.
+  std::optional<double> agree_epoch(std::optional<double> given,
+                                    const std::function<void()>& idle = {});
 };
 
 }  // namespace smcpc::service

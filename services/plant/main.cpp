@@ -171,14 +171,10 @@ int serve(const service::DaemonArgs& args, const config::Scenario& sc) {
   spdlog::info("plant: {} ABS, listening on {}, pose frames to {} ({} per step)", plant.agents(),
                devices::to_string(link.local_endpoint()), devices::to_string(sensor),
                Model::frames_per_step(plant));
-  if ((lockstep || args.await_peers) &&
-      !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
+  if (!member.start(args.await_peers, args.epoch, [&] { link.pump(std::chrono::milliseconds(2)); }))
     return 0;
 
-  const auto epoch = member.start_epoch(args.epoch, args.await_peers,
-                                        [&] { link.pump(std::chrono::milliseconds(2)); });
-  if (!epoch && service::stop_requested()) return 0;
-  service::StepClock clock(scenario->timing.sample_time, 0.0, epoch, args.seconds);
+  service::StepClock clock(scenario->timing.sample_time, 0.0, member.epoch(), args.seconds);
   MissingSteps missing(plant.agents());
   const long steps = scenario->timing.steps();
   long advanced = 0;

@@ -60,9 +60,7 @@ int run(const service::DaemonArgs& args) {
   member.bus().subscribe(runtime::Handler<runtime::StatusSample>(
       [&](const runtime::StatusSample& s) { status[s.process] = s; }));
   const bool lockstep = scenario->timing.clock == config::Clock::lockstep;
-  if ((lockstep || args.await_peers) && !member.await_peers()) return 1;
-  const auto run_epoch = member.start_epoch(args.epoch, args.await_peers);
-  if (!run_epoch && service::stop_requested()) return 1;
+  if (!member.start(args.await_peers, args.epoch)) return 1;
 
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
@@ -80,7 +78,7 @@ int run(const service::DaemonArgs& args) {
   if (!lockstep) {
     const double wall_now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    const double epoch = run_epoch.value_or(wall_now);
+    const double epoch = member.epoch().value_or(wall_now);
     const double end = epoch + static_cast<double>(steps + 1) * scenario->timing.sample_time + 5.0;
     give_up = started + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(end - wall_now));

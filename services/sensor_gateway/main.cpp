@@ -68,14 +68,10 @@ int run(const service::DaemonArgs& args) {
                           });
   spdlog::info("sensor_gateway: {} agents, listening on {}", agents.size(),
                devices::to_string(link.local_endpoint()));
-  if ((lockstep || args.await_peers) &&
-      !member.await_peers([&] { link.pump(std::chrono::milliseconds(2)); }))
+  if (!member.start(args.await_peers, args.epoch, [&] { link.pump(std::chrono::milliseconds(2)); }))
     return 0;
 
-  const auto epoch = member.start_epoch(args.epoch, args.await_peers,
-                                        [&] { link.pump(std::chrono::milliseconds(2)); });
-  if (!epoch && service::stop_requested()) return 0;
-  service::StepClock clock(scenario->timing.sample_time, 0.5, epoch, args.seconds);
+  service::StepClock clock(scenario->timing.sample_time, 0.5, member.epoch(), args.seconds);
   const long steps = scenario->timing.steps();
   long published = 0, ran = 0;
   std::string reason = "the scenario ended";

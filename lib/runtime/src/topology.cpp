@@ -1,6 +1,7 @@
 #include "smcpc/runtime/topology.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace smcpc::runtime {
 namespace {
@@ -11,19 +12,21 @@ std::string lookup(const std::map<std::string, std::string>& m, const std::strin
   return it == m.end() ? fallback : it->second;
 }
 
+std::vector<std::string> sorted_unique(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
 // The sorted, distinct partitions of some agents.
 std::vector<std::string> partitions_of(const Topology& t, const std::vector<int>& agents) {
   std::vector<std::string> out;
   for (int a : agents) out.push_back(t.agent_partition[static_cast<std::size_t>(a)]);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return sorted_unique(std::move(out));
 }
 
 // Which agents' samples of each routed topic a process writes and reads.
 void plan_partitions(const config::Scenario& s, Topology& t) {
-  std::vector<int> all(s.agents.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   auto kind = [](ProcessPlan& p, SampleKind k) -> PartitionPlan& {
     return p.partitions[static_cast<std::size_t>(k)];
   };
@@ -32,7 +35,7 @@ void plan_partitions(const config::Scenario& s, Topology& t) {
     const auto own = partitions_of(t, p.agents);
     switch (p.kind) {
       case ProcessKind::sensor_gateway:
-        pose(p).writes = partitions_of(t, all);
+        pose(p).writes = every_partition(t);
         break;
       case ProcessKind::actuator_gateway:
         kind(p, SampleKind::command).reads = own;
@@ -61,6 +64,10 @@ void plan_partitions(const config::Scenario& s, Topology& t) {
 }
 
 }  // namespace
+
+std::vector<std::string> every_partition(const Topology& t) {
+  return sorted_unique(t.agent_partition);
+}
 
 bool routed(SampleKind topic) noexcept {
   return topic == SampleKind::pose || topic == SampleKind::prediction ||

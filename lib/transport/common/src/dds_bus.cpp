@@ -31,14 +31,11 @@ std::vector<std::string> DdsBus::writer_partitions(Topic topic) const {
 }
 
 void DdsBus::note_unrouted(Topic topic, std::uint32_t agent) {
-  const auto n = unrouted_.fetch_add(1) + 1;
-  const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-  auto last = last_unrouted_log_.load();
-  if (now - last > 1'000'000'000 && last_unrouted_log_.compare_exchange_strong(last, now)) {
+  if (unrouted_.tick() != 0) {
     spdlog::error(
         "[transport.{}] not sent: a '{}' sample about agent {}, whose partition this process has "
         "no writer in ({} such samples in all)",
-        vendor_, topic_key(topic), agent, n);
+        vendor_, topic_key(topic), agent, unrouted_.total());
   }
 }
 

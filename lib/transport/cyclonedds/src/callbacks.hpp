@@ -10,8 +10,8 @@
 
 #include "conversions.hpp"
 #include "log.hpp"
-#include "rate_limiter.hpp"
 #include "smcpc/transport/cyclonedds_bus.hpp"
+#include "smcpc/transport/rate_limiter.hpp"
 
 namespace smcpc::transport {
 

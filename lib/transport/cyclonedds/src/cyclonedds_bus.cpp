@@ -12,7 +12,7 @@
 #include "log.hpp"
 #include "participant.hpp"
 #include "qos.hpp"
-#include "rate_limiter.hpp"
+#include "smcpc/transport/rate_limiter.hpp"
 #include "write_scope.hpp"
 
 namespace smcpc::transport {
@@ -30,9 +30,9 @@ CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)
     : DdsBus("cyclonedds", options),
       participant_(
           std::make_unique<cyclonedds::Participant>(options.domain_id, options.loopback_only)),
-      write_failure_log_(std::make_unique<cyclonedds::RateLimiter>()),
-      delivery_error_log_(std::make_unique<cyclonedds::RateLimiter>()),
-      qos_log_(std::make_unique<cyclonedds::RateLimiter>()) {
+      write_failure_log_(std::make_unique<RateLimiter>()),
+      delivery_error_log_(std::make_unique<RateLimiter>()),
+      qos_log_(std::make_unique<RateLimiter>()) {
   create_writer<runtime::PoseSample>(options);
   create_writer<runtime::PredictionSample>(options);
   create_writer<runtime::CommandSample>(options);

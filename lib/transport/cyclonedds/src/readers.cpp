@@ -23,8 +23,8 @@
 #include "log.hpp"
 #include "participant.hpp"
 #include "qos.hpp"
-#include "rate_limiter.hpp"
 #include "smcpc/transport/cyclonedds_bus.hpp"
+#include "smcpc/transport/rate_limiter.hpp"
 #include "write_scope.hpp"
 
 namespace smcpc::transport {

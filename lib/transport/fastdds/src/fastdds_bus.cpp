@@ -38,6 +38,7 @@
 #include "TruthSamplePubSubTypes.h"
 #include "conversions.hpp"
 #include "participant.hpp"
+#include "smcpc/transport/rate_limiter.hpp"
 
 namespace smcpc::transport {
 namespace {
@@ -165,7 +166,7 @@ class FastDdsBus final : public DdsBus {
     return st.current_count;
   }
 
-  std::uint64_t write_failures() const { return write_failures_.load(); }
+  std::uint64_t write_failures() const { return write_failures_.total(); }
 
   bool flush(std::chrono::milliseconds timeout) override {
     const auto end = std::chrono::steady_clock::now() + timeout;
@@ -300,12 +301,9 @@ class FastDdsBus final : public DdsBus {
     Wire w;
     fastdds::to_wire(d, w);
     if (!e.writers[writer]->write(&w)) {
-      const auto n = write_failures_.fetch_add(1) + 1;
-      const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-      auto last = last_failure_log_.load();
-      if (now - last > 1'000'000'000 && last_failure_log_.compare_exchange_strong(last, now)) {
+      if (write_failures_.tick() != 0) {
         spdlog::warn("[transport.fastdds] write failed on topic='{}' ({} failures in all)",
-                     topic_key(topic_of(e)), n);
+                     topic_key(topic_of(e)), write_failures_.total());
       }
     }
   }
@@ -376,8 +374,7 @@ class FastDdsBus final : public DdsBus {
   std::vector<Source> pending_;
   std::atomic<bool> running_{true};
   std::thread delivery_;
-  std::atomic<std::uint64_t> write_failures_{0};
-  std::atomic<std::int64_t> last_failure_log_{0};
+  RateLimiter write_failures_;
 };
 
 }  // namespace

@@ -60,6 +60,9 @@ struct Topology {
 
 Topology plan_topology(const config::Scenario& scenario);
 
+/// Every partition of the topology, sorted, each once.
+std::vector<std::string> every_partition(const Topology& topology);
+
 /// One DDS match count a process waits for before step 0: for a topic it
 /// publishes, every reader of it in the topology (its own included); for a
 /// topic it subscribes to, every participant's writer (every process has a

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "smcpc/runtime/bus.hpp"
+#include "smcpc/transport/rate_limiter.hpp"
 #include "smcpc/transport/sample_checks.hpp"
 #include "smcpc/transport/topics.hpp"
 
@@ -98,7 +99,7 @@ class DdsBus : public runtime::Bus {
   const DropCounters& drops() const { return drops_; }
   /// Samples that publish() could not send: routed, but about an agent
   /// whose partition this bus has no writer in (or beyond the routes).
-  std::uint64_t unrouted() const { return unrouted_.load(); }
+  std::uint64_t unrouted() const { return unrouted_.total(); }
 
   /// The partitions this bus has a writer in for `topic`, in writer order:
   /// `routes[topic].writes` when routed, else the one default partition ("").
@@ -153,8 +154,7 @@ class DdsBus : public runtime::Bus {
   // Per routed topic, agent -> index into routes.writes (-1: none); empty
   // for an unrouted topic.
   std::array<std::vector<int>, kAllTopics.size()> writer_of_agent_;
-  std::atomic<std::uint64_t> unrouted_{0};
-  std::atomic<std::int64_t> last_unrouted_log_{0};
+  RateLimiter unrouted_;
   Slot<runtime::PoseSample> pose_;
   Slot<runtime::PredictionSample> prediction_;
   Slot<runtime::CommandSample> command_;

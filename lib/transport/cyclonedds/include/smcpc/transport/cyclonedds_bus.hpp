@@ -16,9 +16,9 @@
 
 namespace smcpc::transport {
 
+class RateLimiter;
 namespace cyclonedds {
 class Participant;
-class RateLimiter;
 }  // namespace cyclonedds
 
 /// A bus over Cyclone DDS. Throws std::invalid_argument for a domain id
@@ -107,9 +107,9 @@ class CycloneDdsBus final : public DdsBus {
   // Set by the destructor; the delivery thread then stops, and a failing
   // take (its reader is being deleted) is expected, not an error.
   std::atomic<bool> closing_{false};
-  std::unique_ptr<cyclonedds::RateLimiter> write_failure_log_;
-  std::unique_ptr<cyclonedds::RateLimiter> delivery_error_log_;
-  std::unique_ptr<cyclonedds::RateLimiter> qos_log_;
+  std::unique_ptr<RateLimiter> write_failure_log_;
+  std::unique_ptr<RateLimiter> delivery_error_log_;
+  std::unique_ptr<RateLimiter> qos_log_;
 };
 
 }  // namespace smcpc::transport

@@ -1,12 +1,13 @@
 #pragma once
 // Counting events that may happen every step (failed writes, failing
-// handlers) while logging at most one line a second about them.
+// handlers, unroutable samples) while logging at most one line a second
+// about them. Shared by DdsBus and the backends.
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 
-namespace smcpc::transport::cyclonedds {
+namespace smcpc::transport {
 
 class RateLimiter {
  public:
@@ -32,4 +33,4 @@ class RateLimiter {
   std::atomic<std::int64_t> last_ns_{0};
 };
 
-}  // namespace smcpc::transport::cyclonedds
+}  // namespace smcpc::transport
