@@ -8,6 +8,7 @@ add_library(smcpc_config STATIC
   src/parse.cpp
   src/parse_devices.cpp
   src/parse_launch.cpp
+  src/parse_network.cpp
   src/parse_plant.cpp
   src/parse_reference.cpp
   src/reader.cpp

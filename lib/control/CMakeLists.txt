@@ -5,6 +5,7 @@ add_library(smcpc_control STATIC
   src/controller.cpp
   src/network_loop.cpp
   src/observer_gain.cpp
+  src/observer_history.cpp
   src/predictor.cpp
   src/reference.cpp)
 target_include_directories(smcpc_control PUBLIC include)

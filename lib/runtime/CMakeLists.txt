@@ -8,11 +8,13 @@ add_library(smcpc_runtime STATIC
   src/actuator_gateway_core.cpp
   src/agent_plan.cpp
   src/command_hold.cpp
+  src/command_links.cpp
   src/controller_component.cpp
   src/device_config.cpp
   src/discrete_plant.cpp
   src/discrete_plant_core.cpp
   src/ideal_gateway_core.cpp
+  src/impairment.cpp
   src/in_process_devices.cpp
   src/json_writer.cpp
   src/lockstep_simulation.cpp

@@ -19,6 +19,7 @@
 #include "scenario_loading.hpp"
 #include "smcpc/devices/udp_socket.hpp"
 #include "smcpc/runtime/actuator_gateway_core.hpp"
+#include "smcpc/runtime/command_links.hpp"
 #include "smcpc/runtime/device_config.hpp"
 #include "smcpc/runtime/ideal_gateway_core.hpp"
 #include "stop_signal.hpp"
@@ -103,7 +104,19 @@ class ActuatorGateway final : public service::Daemon {
   ActuatorGateway(const config::Scenario& scenario, service::RunMember& member,
                   std::vector<runtime::GatewayAgent> agents);
 
+  // Lockstep: the frames of step k - 1 acked first (a frame sent before the
+  // one before it was acked would replace it, and a lost one would never be
+  // resent), then the samples step k needs.
   bool await(bus::Step k) override {
+    const bool acked = service::await_until(
+        member_.self().id, k, scenario_.launch.wait_report,
+        [&] { return link_->outstanding() == 0; },
+        [&] { link_->pump(std::chrono::milliseconds(2)); },
+        [&] {
+          return std::to_string(link_->outstanding()) +
+                 " frame(s) of the step before unacknowledged by the boards";
+        });
+    if (!acked) return false;
     needs_at(k);
     return service::await_samples(member_, k, needs_,
                                   [&] { link_->pump(std::chrono::nanoseconds::zero()); });
@@ -128,14 +141,14 @@ class ActuatorGateway final : public service::Daemon {
 
  private:
   // Lockstep: step k needs each agent's command for step k (computed a_i
-  // steps before; none before a_i) and, table, its pose of k (see the
-  // constructor).
+  // steps before; none before a_i), or with network.impairments the newest
+  // one usable by k (none when it is lost), and, table, its pose of k (see
+  // the constructor).
   void needs_at(bus::Step k) {
     needs_.clear();
     for (const auto& a : agents_) {
       const auto id = static_cast<bus::AgentId>(a.agent);
-      const int delay = scenario_.agents[static_cast<std::size_t>(a.agent)].actuator_delay;
-      if (k - delay >= 0) needs_.push_back({bus::Topic::command, id, k});
+      if (const auto j = command_links_.due(id, k)) needs_.push_back({bus::Topic::command, id, *j});
       if (valves_) needs_.push_back({bus::Topic::pose, id, k});
     }
   }
@@ -151,11 +164,15 @@ class ActuatorGateway final : public service::Daemon {
   std::vector<devices::Ipv4Endpoint> boards_;
   std::optional<devices::FrameLink> link_;
   std::vector<service::Need> needs_;
+  runtime::CommandLinks command_links_;
 };
 
 ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunMember& member,
                                  std::vector<runtime::GatewayAgent> agents)
-    : scenario_(scenario), member_(member), agents_(std::move(agents)) {
+    : scenario_(scenario),
+      member_(member),
+      agents_(std::move(agents)),
+      command_links_(scenario) {
   const bool lockstep = scenario.timing.clock == config::Clock::lockstep;
   if (scenario.plant.model == config::PlantModel::table) {
     valves_.emplace(agents_, runtime::gateway_options(scenario));
@@ -166,10 +183,12 @@ ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunM
   }
   // Handlers run on this thread (QueuedBus::drain()).
   member.bus().subscribe(bus::Handler<bus::CommandSample>([this](const bus::CommandSample& c) {
+    const auto release = command_links_.release(c);  // network.impairments
+    if (!release) return;
     if (valves_) {
-      valves_->on_command(c);
+      valves_->on_command(c, *release);
     } else if (ideal_->serves(c.agent)) {
-      ideal_->on_command(c);
+      ideal_->on_command(c, *release);
     }
   }));
   // Poses: the valves' allocation needs the attitude, so with plant.model
@@ -214,6 +233,7 @@ ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunM
 
 void ActuatorGateway::write_agent(runtime::JsonWriter& json, const runtime::GatewayAgent& a) const {
   json.key(a.name).begin_object();
+  json.field("commands_lost", command_links_.lost(static_cast<bus::AgentId>(a.agent)));
   if (ideal_) {
     const auto& c = ideal_->counters(static_cast<bus::AgentId>(a.agent));
     json.field("commands_queued", static_cast<long long>(c.queued));

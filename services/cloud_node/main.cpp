@@ -58,15 +58,18 @@ void step_hosted(Hosted& h, bus::Step k) {
   h.rows_missing += status == control::StepStatus::neighbor_rows_missing ? 1 : 0;
 }
 
-// What controller `h` can release at step k: its pose of step k - s_i and
-// every neighbour's prediction of step k - c_ij (nothing before step 0).
+// What controller `h` will use at step k: its pose of step k - s_i and every
+// neighbour's prediction of step k - c_ij (nothing before step 0), or with
+// network.impairments the newest of each that is not lost and usable by k.
+// A writer's samples arrive in order, so the newest one brings the others.
 void needs_at(Hosted& h, bus::Step k) {
   h.needs.clear();
   const auto self = static_cast<bus::AgentId>(h.plan.index);
-  if (k - h.plan.s >= 0) h.needs.push_back({bus::Topic::pose, self, k - h.plan.s});
-  for (const auto& n : h.plan.neighbors) {
-    if (k - n.delay >= 0) {
-      h.needs.push_back({bus::Topic::prediction, static_cast<bus::AgentId>(n.agent), k - n.delay});
+  if (const auto j = h.controller->pose_due(k)) h.needs.push_back({bus::Topic::pose, self, *j});
+  for (std::size_t n = 0; n < h.plan.neighbors.size(); ++n) {
+    if (const auto j = h.controller->prediction_due(k, n)) {
+      const auto agent = static_cast<bus::AgentId>(h.plan.neighbors[n].agent);
+      h.needs.push_back({bus::Topic::prediction, agent, *j});
     }
   }
 }
@@ -196,6 +199,13 @@ void CloudNode::finish(const service::StepsRun& run, const service::StepClock& c
       json.key(h.plan.name).begin_object();
       json.field("cooperation_waiting", h.cooperation_waiting);
       json.field("neighbor_rows_missing", h.rows_missing);
+      const auto& c = *h.controller;
+      json.field("poses_lost", c.poses_lost());
+      json.field("predictions_lost", c.predictions_lost());
+      json.field("measurements_missing", c.measurements_missing());
+      json.field("measurements_revised", c.measurements_revised());
+      json.field("measurements_ignored", c.measurements_ignored());
+      json.field("neighbor_dropouts", c.neighbor_dropouts());
       json.end_object();
     }
     json.end_object();

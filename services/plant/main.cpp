@@ -155,12 +155,23 @@ class Plant final : public service::Daemon {
   bus::Step end_step(const config::Scenario& scenario) const override {
     return scenario.timing.steps() + 1;
   }
+  // Lockstep: step k needs every agent's input of step k - 1 and the acks
+  // of the pose frames sent so far. A frame sent before the one before it
+  // was acked would replace it (one outstanding per agent and type), and a
+  // lost one would then never be resent: the sensor gateway would miss it.
   bool await(bus::Step k) override {
     return k == 0 || service::await_until(
                          member_.self().id, k, scenario_.launch.wait_report,
-                         [&] { return arrivals_.all_at(k - 1); },
+                         [&] { return arrivals_.all_at(k - 1) && link_.outstanding() == 0; },
                          [&] { link_.pump(std::chrono::milliseconds(20)); },
-                         [&] { return arrivals_.missing(k - 1); });
+                         [&] {
+                           std::string m = arrivals_.missing(k - 1);
+                           if (link_.outstanding() > 0) {
+                             m += (m.empty() ? "" : "; ") + std::to_string(link_.outstanding()) +
+                                  " pose frame(s) unacknowledged by the sensor gateway";
+                           }
+                           return m;
+                         });
   }
   void take_input(service::StepClock::Clock::duration d) override { link_.pump(d); }
   void step(bus::Step k) override {

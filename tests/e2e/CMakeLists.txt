@@ -8,7 +8,9 @@ set(_e2e_port 47700)
 set(_e2e_cases
     lockstep-table-fastdds lockstep-table-cyclonedds lockstep-table-mixed
     lockstep-paper-fastdds lockstep-paper-cyclonedds lockstep-paper-mixed
-    lockstep-30 realtime sigint kill-gateway bad-config two-hosts)
+    lockstep-30 realtime sigint kill-gateway bad-config two-hosts
+    impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
+    kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed)
 foreach(case ${_e2e_cases})
   add_test(NAME e2e_${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.py

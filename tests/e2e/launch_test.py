@@ -26,6 +26,7 @@ cases:
                           file:line:column message
 """
 import json
+import re
 import os
 import signal
 import subprocess
@@ -284,6 +285,41 @@ def check_deadlines(out, stalls, period):
         fail(f"deadline misses not explained by a stall of the machine: {unexplained}")
 
 
+# Loss, bursts and extra delay on every flow, one entry per flow kind.
+IMPAIRED = ["--set", "network={seed: 11, impairments: ["
+            "{flow: pose, loss: 0.1, extra_delay: [0, 2]}, "
+            "{flow: prediction, loss: 0.2, burst: 2, extra_delay: [0, 1]}, "
+            "{flow: command, loss: 0.1, extra_delay: [0, 1]}]}"]
+
+
+def kernel_loss(config, vendor):
+    """lockstep under 10 % kernel loss of every UDP datagram (DDS and device
+    frames alike), in a private network namespace with its own loopback: the
+    trajectory still equals simulate's. The namespace lives as long as the
+    child below, so nothing is left behind even when it fails."""
+    if os.environ.get("SMCPC_E2E_IN_NETNS") != "1":
+        env = dict(os.environ, SMCPC_E2E_IN_NETNS="1")
+        p = subprocess.run(["unshare", "-n", sys.executable] + sys.argv, env=env, timeout=900)
+        if p.returncode != 0:
+            fail(f"the case in its network namespace failed (exit {p.returncode})")
+        return
+    for cmd in (["ip", "link", "set", "lo", "up"],
+                ["nft", "add", "table", "inet", "smcpc_loss"],
+                ["nft", "add", "chain", "inet", "smcpc_loss", "in",
+                 "{ type filter hook input priority 0; }"],
+                ["nft", "add", "rule", "inet", "smcpc_loss", "in", "meta", "l4proto", "udp",
+                 "numgen", "random", "mod", "10", "==", "0", "counter", "drop"]):
+        p = run(cmd, 30)
+        if p.returncode != 0:
+            fail(f"{' '.join(cmd)}: {p.stderr.strip()}")
+    equal_to_simulate(config, common_sets(60) + vendor_sets(vendor), CASE)
+    p = run(["nft", "list", "chain", "inet", "smcpc_loss", "in"], 30)
+    dropped = re.search(r"counter packets (\d+)", p.stdout)
+    print("kernel dropped:", dropped.group(0) if dropped else p.stdout)
+    if not dropped or int(dropped.group(1)) < 100:
+        fail(f"the rule dropped too little to mean anything: {p.stdout}")
+
+
 def main():
     os.makedirs(WORK, exist_ok=True)
     shm_before = shm_entries()
@@ -295,6 +331,15 @@ def main():
     elif CASE.startswith("lockstep-paper-"):
         vendor = CASE.rsplit("-", 1)[1]
         equal_to_simulate(paper, common_sets(480) + vendor_sets(vendor), CASE)
+    elif CASE.startswith("impaired-paper-"):
+        # network.impairments on every flow: every process reaches the same
+        # seeded decisions, so lockstep still equals simulate bit for bit.
+        vendor = CASE.rsplit("-", 1)[1]
+        equal_to_simulate(paper, common_sets(120) + vendor_sets(vendor) + IMPAIRED, CASE)
+    elif CASE == "impaired-table":
+        equal_to_simulate(example, common_sets(40) + vendor_sets("cyclonedds") + IMPAIRED, CASE)
+    elif CASE.startswith("kernel-loss-"):
+        kernel_loss(paper, CASE.rsplit("-", 1)[1])
     elif CASE == "two-hosts":
         # hosts: puts cloud-b on "second"; one launcher per host, both here.
         out = os.path.join(WORK, CASE)

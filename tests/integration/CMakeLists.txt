@@ -1,5 +1,5 @@
 # In-process integration tests (label `integration`).
-add_executable(integration_tests simulation_test.cpp)
+add_executable(integration_tests impaired_simulation_test.cpp simulation_test.cpp)
 target_link_libraries(integration_tests PRIVATE smcpc_runtime smcpc_transport_inprocess
                                                 GTest::gtest_main smcpc_warnings)
 target_compile_definitions(integration_tests PRIVATE SMCPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

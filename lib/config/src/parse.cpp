@@ -68,6 +68,9 @@ class Parser {
     if (const Cursor* devices = top->get(schema_at("devices"))) {
       read_devices(r_, *devices, out);
     }
+    if (const Cursor* network = top->get(schema_at("network"))) {
+      read_network(r_, *network, out);
+    }
     read_launch_sections(r_, top->get(schema_at("hosts")), top->get(schema_at("launch")), out);
     return out;
   }

@@ -49,6 +49,12 @@ struct DevicesMarks {
   std::vector<GatewayMarks> actuator_gateways;
 };
 
+/// Where one network.impairments entry names agents.
+struct ImpairmentMarks {
+  std::vector<NameRef> from;
+  std::vector<NameRef> to;
+};
+
 /// A Scenario with, parallel to its lists, where its cross-references sit.
 struct ParsedScenario {
   Scenario scenario;
@@ -56,6 +62,7 @@ struct ParsedScenario {
   std::vector<CloudMarks> clouds;
   std::vector<LinkMarks> links;
   DevicesMarks devices;  ///< actuator_gateways parallel to scenario.devices'
+  std::vector<ImpairmentMarks> impairments;  ///< parallel to scenario.network.impairments
 };
 
 ParsedScenario parse_scenario(Reader& reader, const Cursor& root, const std::string& default_name);

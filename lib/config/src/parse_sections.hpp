@@ -39,6 +39,10 @@ struct EndpointRead {
 EndpointRead read_endpoint(Reader& reader, const Cursor& at, const EndpointRows& rows,
                            UdpEndpoint& endpoint);
 
+/// network: the seed and the impairments (their agent names are resolved by
+/// validate.cpp).
+void read_network(Reader& reader, const Cursor& at, ParsedScenario& out);
+
 /// devices: the UDP endpoints, the fail-safe and the actuator gateways.
 void read_devices(Reader& reader, const Cursor& at, ParsedScenario& out);
 

@@ -7,6 +7,17 @@
 
 namespace smcpc::config {
 
+int NetworkConfig::prediction_slack() const {
+  int extra = 0;
+  bool lossy = false;
+  for (const auto& e : impairments) {
+    if (e.flow != Flow::prediction && e.flow != Flow::any) continue;
+    extra += e.extra_delay[1];
+    lossy = lossy || e.loss > 0.0;
+  }
+  return extra + (lossy ? kLossBridgeSteps : 0);
+}
+
 long Timing::steps() const {
   return std::lround(duration / sample_time);
 }

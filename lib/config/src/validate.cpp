@@ -57,6 +57,7 @@ class Validator {
     check_prediction_rows();
     check_zero_delay_loops();
     check_gateways();
+    check_impairments();
   }
 
  private:
@@ -426,6 +427,27 @@ class Validator {
               join(missing) + (missing.size() == 1 ? " is" : " are") +
               " on no actuator gateway; when actuator_gateways is given, every agent must "
               "be listed in exactly one (omit it for one gateway per agent)");
+    }
+  }
+
+  // network.impairments[].from and .to name agents, each at most once.
+  void check_impairments() {
+    for (const ImpairmentMarks& marks : p_.impairments) {
+      for (const std::vector<NameRef>* names : {&marks.from, &marks.to}) {
+        const char* key = names == &marks.from ? "from" : "to";
+        std::vector<std::string_view> seen;
+        for (const NameRef& entry : *names) {
+          if (agent_.find(entry.name) == agent_.end()) {
+            d_.error(entry.mark, "impairment '" + std::string(key) + "' names unknown agent '" +
+                                     entry.name + "'" + did_you_mean(entry.name, agent_names_) +
+                                     listing("agents", agent_names_));
+          } else if (std::find(seen.begin(), seen.end(), entry.name) != seen.end()) {
+            d_.error(entry.mark, "impairment '" + std::string(key) + "' names agent '" +
+                                     entry.name + "' twice");
+          }
+          seen.emplace_back(entry.name);
+        }
+      }
     }
   }
 

@@ -33,7 +33,7 @@ AgentController::AgentController(ControllerSpec spec) : spec_(std::move(spec)) {
     for (const auto& n : spec_.neighbors) require(n.W[i] >= 0.0, "W_neighbor must be >= 0");
   }
   pred_ = build_stacked_predictor(spec_.model, spec_.L, g.c, spec_.shape);
-  A_minus_LC_ = spec_.model.A - spec_.L * spec_.model.C;
+  observer_ = ObserverHistory(spec_.model, spec_.L, spec_.observer_history);
 
   const PredictorShape& sh = spec_.shape;
   const int nu = sh.input_blocks();
@@ -87,8 +87,9 @@ AgentController::AgentController(ControllerSpec spec) : spec_(std::move(spec)) {
 }
 
 void AgentController::reset(const Vector3& y0) {
-  x_hat_.setZero();
-  x_hat_.head<3>() = y0;
+  Vector6 x0 = Vector6::Zero();
+  x0.head<3>() = y0;
+  observer_.reset(x0);
   u_past_.setZero();
   u_hat_.setZero();
   c_hat_.setZero();
@@ -98,7 +99,7 @@ void AgentController::reset(const Vector3& y0) {
 
 void AgentController::set_state(const Vector6& x_hat, const VectorX& u_past) {
   require(u_past.size() == u_past_.size(), "set_state: U(k-s) has the wrong size");
-  x_hat_ = x_hat;
+  observer_.set_state(x_hat);
   u_past_ = u_past;
 }
 
@@ -124,13 +125,13 @@ void AgentController::sliding_mode_law(long k, const Vector3& y) {
 
   // Predicted sliding variables, velocities and outputs without U-hat
   // (eqs 30, 33, 35: the E, F, G terms).
-  b_s_.noalias() = pred_.E_S * x_hat_;
+  b_s_.noalias() = pred_.E_S * observer_.state();
   b_s_.noalias() += pred_.F_S * y;
   b_s_.noalias() += pred_.G_S * u_past_;
-  b_v_.noalias() = pred_.E_V * x_hat_;
+  b_v_.noalias() = pred_.E_V * observer_.state();
   b_v_.noalias() += pred_.F_V * y;
   b_v_.noalias() += pred_.G_V * u_past_;
-  b_y_.noalias() = pred_.E_Y * x_hat_;
+  b_y_.noalias() = pred_.E_Y * observer_.state();
   b_y_.noalias() += pred_.F_Y * y;
   b_y_.noalias() += pred_.G_Y * u_past_;
 
@@ -179,9 +180,11 @@ StepStatus AgentController::cooperate(long k, std::span<const NeighborPrediction
       silent_[j] = nbr[j].silent;
       any_silent = any_silent || nbr[j].silent;
     }
+    const bool all_silent =
+        std::all_of(nbr.begin(), nbr.end(), [](const NeighborPrediction& p) { return p.silent; });
     if (!all_present) {
       status = StepStatus::cooperation_waiting;
-    } else {
+    } else if (!all_silent) {
       // Own predicted tracking error over k+a+1 ... k+a+N_y with U-hat = gamma:
       // I_C (E x + F y + G U + H_Y gamma) - Y_di.
       y_own_ = b_y_.tail(3 * sh.Ny);
@@ -230,6 +233,21 @@ StepStatus AgentController::cooperate(long k, std::span<const NeighborPrediction
 
 StepStatus AgentController::step(long k, const Vector3& y,
                                  std::span<const NeighborPrediction> nbr) {
+  return run(k, y, true, nbr);
+}
+
+StepStatus AgentController::step_without_measurement(long k,
+                                                     std::span<const NeighborPrediction> nbr) {
+  const Vector3 y = spec_.model.C * observer_.state();
+  return run(k, y, false, nbr);
+}
+
+bool AgentController::revise_measurement(long k, const Vector3& y) {
+  return observer_.revise(k, y);
+}
+
+StepStatus AgentController::run(long k, const Vector3& y, bool measured,
+                                std::span<const NeighborPrediction> nbr) {
   last_k_ = k;
   sliding_mode_law(k, y);
   const StepStatus status = cooperate(k, nbr);
@@ -244,8 +262,11 @@ StepStatus AgentController::step(long k, const Vector3& y,
   const int tau = spec_.shape.tau();
   const Vector3 u_new = u_hat_.tail<3>();
   const Vector3 u_oldest = tau > 0 ? Vector3(u_past_.tail<3>()) : u_new;
-  const Vector6 x_next = A_minus_LC_ * x_hat_ + spec_.L * y + spec_.model.B * u_oldest;
-  x_hat_ = x_next;
+  if (measured) {
+    observer_.update(k, y, u_oldest);
+  } else {
+    observer_.predict(k, u_oldest);
+  }
   for (int b = tau - 1; b > 0; --b) u_past_.segment<3>(3 * b) = u_past_.segment<3>(3 * (b - 1));
   if (tau > 0) u_past_.head<3>() = u_new;
   return status;
@@ -283,7 +304,7 @@ void AgentController::apply_force_box(long /*k*/, const Vector3& y) {
   // phi-hat(k+a|k-s) (R_b^i, eqs 2-3), clamp each component to the box, and
   // rotate back. One attitude for the whole sequence keeps this cheap; the
   // attitude moves by well under a degree over a horizon.
-  const double phi = pred_.E_X.row(2).dot(x_hat_.transpose()) +
+  const double phi = pred_.E_X.row(2).dot(observer_.state().transpose()) +
                      pred_.F_X.row(2).dot(y.transpose()) +
                      (pred_.G_X.cols() > 0 ? pred_.G_X.row(2).dot(u_past_.transpose()) : 0.0);
   const double cs = std::cos(phi);

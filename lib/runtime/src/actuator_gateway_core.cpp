@@ -73,6 +73,7 @@ struct ActuatorGatewayCore::Board {
   struct Slot {
     bool used = false;
     Step step = 0;
+    Step release = 0;  // >= step: network.impairments' extra delay
     std::vector<double> inputs;  // grows to the longest sequence seen, then reused
   };
 
@@ -219,7 +220,8 @@ void ActuatorGatewayCore::reject(Board& b, const CommandSample& c, CommandReject
   }
 }
 
-std::optional<CommandReject> ActuatorGatewayCore::on_command(const CommandSample& c) {
+std::optional<CommandReject> ActuatorGatewayCore::on_command(const CommandSample& c,
+                                                             std::optional<Step> release) {
   Board* bp = nullptr;
   for (auto& b : boards_) {
     if (b->spec.agent == c.agent) bp = b.get();
@@ -258,6 +260,7 @@ std::optional<CommandReject> ActuatorGatewayCore::on_command(const CommandSample
   }
   slot->used = true;
   slot->step = c.step;
+  slot->release = std::max(c.step, release.value_or(c.step));
   slot->inputs.assign(c.inputs.begin(), c.inputs.end());
   ++b.counters.accepted;
   return std::nullopt;
@@ -290,14 +293,14 @@ void ActuatorGatewayCore::run(Board& b, Step k, ValveOutput& out) {
   int best = b.held;
   for (std::size_t i = 0; i < b.slots.size(); ++i) {
     const auto& s = b.slots[i];
-    if (!s.used || s.step > k) continue;
+    if (!s.used || s.release > k) continue;
     if (best < 0 || s.step >= b.slots[static_cast<std::size_t>(best)].step) {
       best = static_cast<int>(i);
     }
   }
   for (std::size_t i = 0; i < b.slots.size(); ++i) {
     auto& s = b.slots[i];
-    if (s.used && s.step <= k && static_cast<int>(i) != best) s.used = false;
+    if (s.used && s.release <= k && static_cast<int>(i) != best) s.used = false;
   }
   b.held = best;
 

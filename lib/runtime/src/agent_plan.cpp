@@ -46,8 +46,10 @@ int prediction_extension(const config::Scenario& sc, int i) {
     const auto reads = sc.neighbor_indices(m);
     if (std::find(reads.begin(), reads.end(), i) == reads.end()) continue;
     const auto& reader = sc.agents[static_cast<size_t>(m)];
-    const int need =
-        sc.controller_delay(m, i) + model_a(reader) + reader.controller.Ny - a_i - me.controller.Ny;
+    LinkImpairment link(sc, config::Flow::prediction, i, m);
+    const int slack = link.max_extra() + (link.lossy() ? config::kLossBridgeSteps : 0);
+    const int need = sc.controller_delay(m, i) + slack + model_a(reader) + reader.controller.Ny -
+                     a_i - me.controller.Ny;
     cbar = std::max(cbar, need);
   }
   return cbar;
@@ -91,8 +93,12 @@ std::vector<AgentPlan> plan_agents(const config::Scenario& sc) {
     const int my_cloud = sc.cloud_of(i);
     for (int j : sc.neighbor_indices(i)) {
       spec.neighbors.push_back({vec(cc.W_neighbor), sc.agents[static_cast<size_t>(j)].reference});
-      p.neighbors.push_back({j, sc.controller_delay(i, j), sc.cloud_of(j) == my_cloud});
+      p.neighbors.push_back({j, sc.controller_delay(i, j), sc.cloud_of(j) == my_cloud,
+                             LinkImpairment(sc, config::Flow::prediction, j, i)});
     }
+    p.pose_link = LinkImpairment(sc, config::Flow::pose, i, i);
+    spec.observer_history = static_cast<std::size_t>(kObserverMemorySteps + p.pose_link.max_extra());
+    p.command_link = LinkImpairment(sc, config::Flow::command, i, i);
     plans.push_back(std::move(p));
   }
   return plans;

@@ -5,25 +5,29 @@
 
 namespace smcpc::runtime {
 
-CommandArrival CommandHold::push(const CommandSample& c) {
+CommandArrival CommandHold::push(const CommandSample& c, Step release) {
   if (held_ && c.step < held_->step) return CommandArrival::stale;
-  // The first waiting command not before c's step.
-  auto it = std::lower_bound(pending_.begin(), pending_.end(), c.step,
-                             [](const CommandSample& p, Step s) { return p.step < s; });
-  if (it != pending_.end() && it->step == c.step) {
-    *it = c;
-    return CommandArrival::duplicate;
-  }
-  const bool duplicate = held_ && held_->step == c.step;
-  // For the held step it waits like any other and replaces the held one at
-  // the next release: the later arrival wins.
-  pending_.insert(it, c);
+  release = std::max(release, c.step);
+  // One waiting for the same step is replaced: the later arrival wins.
+  const auto same = std::find_if(pending_.begin(), pending_.end(),
+                                 [&](const Pending& p) { return p.command.step == c.step; });
+  const bool duplicate = same != pending_.end() || (held_ && held_->step == c.step);
+  if (same != pending_.end()) pending_.erase(same);
+  // After every one released at or before `release` (arrival order). For
+  // the held step it waits like any other and replaces the held one at the
+  // next release.
+  const auto at = std::upper_bound(pending_.begin(), pending_.end(), release,
+                                   [](Step r, const Pending& p) { return r < p.release; });
+  pending_.insert(at, Pending{release, c});
   return duplicate ? CommandArrival::duplicate : CommandArrival::queued;
 }
 
 std::array<double, 3> CommandHold::input(Step k) {
-  while (!pending_.empty() && pending_.front().step <= k) {
-    held_ = std::move(pending_.front());
+  while (!pending_.empty() && pending_.front().release <= k) {
+    // Extra delays let a newer command overtake an older one: never go back.
+    if (!held_ || pending_.front().command.step >= held_->step) {
+      held_ = std::move(pending_.front().command);
+    }
     pending_.pop_front();
   }
   std::array<double, 3> u{0.0, 0.0, 0.0};

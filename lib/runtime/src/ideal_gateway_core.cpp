@@ -57,10 +57,11 @@ const IdealGatewayCounters& IdealActuatorGatewayCore::counters(AgentId agent) co
                           std::to_string(agent) + " is not driven by this gateway");
 }
 
-std::optional<CommandArrival> IdealActuatorGatewayCore::on_command(const CommandSample& c) {
+std::optional<CommandArrival> IdealActuatorGatewayCore::on_command(const CommandSample& c,
+                                                                   std::optional<Step> release) {
   Board* b = board(c.agent);
   if (!b) return std::nullopt;
-  const CommandArrival arrival = b->hold.push(c);
+  const CommandArrival arrival = b->hold.push(c, release.value_or(c.step));
   switch (arrival) {
     case CommandArrival::queued:
       ++b->counters.queued;

@@ -7,8 +7,11 @@ namespace smcpc::runtime {
 InProcessDevices::InProcessDevices(const config::Scenario& sc, Bus& bus)
     : plant_(sc, bus),
       sensor_(sensor_agents(sc), sensor_options(sc), bus),
-      gateway_(gateway_agents(sc, thruster_layout(sc)), gateway_options(sc)) {
-  bus.subscribe(Handler<CommandSample>([this](const CommandSample& c) { gateway_.on_command(c); }));
+      gateway_(gateway_agents(sc, thruster_layout(sc)), gateway_options(sc)),
+      command_links_(sc) {
+  bus.subscribe(Handler<CommandSample>([this](const CommandSample& c) {
+    if (const auto release = command_links_.release(c)) gateway_.on_command(c, *release);
+  }));
   bus.subscribe(Handler<PoseSample>([this](const PoseSample& p) { gateway_.on_pose(p); }));
 }
 

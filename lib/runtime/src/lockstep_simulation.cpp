@@ -19,7 +19,8 @@ LockstepSimulation::LockstepSimulation(const config::Scenario& scenario, Bus& bu
   for (const auto& p : plans_) {
     controllers_.push_back(std::make_unique<ControllerComponent>(p, bus));
     if (!table) {
-      actuators_.push_back(std::make_unique<ActuatorComponent>(static_cast<AgentId>(p.index), bus));
+      actuators_.push_back(
+          std::make_unique<ActuatorComponent>(static_cast<AgentId>(p.index), bus, p.command_link));
     }
   }
 }

@@ -5,6 +5,7 @@
 add_executable(config_tests
   broken_corpus_test.cpp
   load_test.cpp
+  network_test.cpp
   names_test.cpp
   overrides_test.cpp
   schema_doc_test.cpp

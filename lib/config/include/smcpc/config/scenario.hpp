@@ -95,7 +95,7 @@ struct ControllerConfig {
   bool prediction = schema_default_bool("controller.prediction");
   bool cooperation = schema_default_bool("controller.cooperation");
   bool saturation = schema_default_bool("controller.saturation");
-  /// Only realtime loses samples; lockstep never times a neighbour out.
+  /// controller.neighbor_timeout [steps].
   int neighbor_timeout = schema_default_int("controller.neighbor_timeout");
 };
 
@@ -203,6 +203,37 @@ struct DevicesConfig {
   std::vector<ActuatorGatewayConfig> actuator_gateways;
 };
 
+/// network.impairments[].flow; the order of schema_values::kFlows.
+enum class Flow { pose, prediction, command, any };
+
+/// One entry of network.impairments (validated: names resolve, `to` only on
+/// predictions, extra_delay[0] <= extra_delay[1], the burst reachable).
+struct ImpairmentConfig {
+  Flow flow = schema_default_enum<Flow>("network.impairments[].flow");
+  std::vector<std::string> from;  ///< agent names; empty: every agent
+  std::vector<std::string> to;    ///< agent names (prediction); empty: every agent
+  double loss = schema_default_number("network.impairments[].loss");
+  double burst = schema_default_number("network.impairments[].burst");
+  std::array<int, 2> extra_delay{0, 0};  ///< [min, max] steps
+  SourceMark mark;
+};
+
+/// How many steps a lossy prediction link adds to the sender's rows, so that
+/// a reader can bridge that many lost predictions in a row with an older one
+/// before the sender drops out of its cooperative term (docs/network.md).
+inline constexpr int kLossBridgeSteps = 3;
+
+/// network: seeded impairments of the links between the processes.
+struct NetworkConfig {
+  std::uint64_t seed = schema_default_seed("network.seed");
+  std::vector<ImpairmentConfig> impairments;
+  /// An upper bound, over every prediction link, of the steps by which a
+  /// prediction used can be older than the one due: the extra delays of the
+  /// entries that can match a prediction, plus kLossBridgeSteps if one of
+  /// them loses some.
+  int prediction_slack() const;
+};
+
 /// How `smcpc launch` treats a process that exits or dies on its own.
 enum class RestartPolicy {
   never,       ///< the run fails with it
@@ -239,6 +270,7 @@ struct Scenario {
   std::vector<Agent> agents;
   PlantConfig plant;
   DevicesConfig devices;
+  NetworkConfig network;
   LaunchConfig launch;
 
   /// Index of an agent by name, or -1.

@@ -39,6 +39,8 @@ inline constexpr std::string_view kPlantModels[] = {"discrete", "table"};
 inline constexpr std::string_view kPolicies[] = {"never", "on-failure"};
 inline constexpr std::string_view kAxes[] = {"x", "y", "phi"};
 inline constexpr std::string_view kAuto[] = {"auto"};
+// What an impairment applies to (network.impairments[].flow).
+inline constexpr std::string_view kFlows[] = {"pose", "prediction", "command", "any"};
 }  // namespace schema_values
 
 /// How far a thruster direction's length may be from 1 (it is then normalised,
@@ -74,7 +76,9 @@ inline constexpr SchemaEntry kRows[] = {
   section("transport.qos.topics.<topic>", "one topic's QoS where it differs")
       .for_keys(v::kTopics),
   integer("transport.qos.topics.<topic>.depth", "samples", 1, 100000,
-          "keep-last history depth of that topic").defaults_to("transport.qos.depth"),
+          "keep-last history depth of that topic")
+      .defaults_to("transport.qos.depth; truth: the run's steps + 1 (at most 100000), so that "
+                   "a truth sample lost on the wire is still there to be repaired"),
   boolean("transport.qos.topics.<topic>.reliable", true, "false: best effort for that topic"),
 
   list("clouds", 1, "the cloud nodes; each runs the controllers of its agents").make_required(),
@@ -121,9 +125,9 @@ inline constexpr SchemaEntry kRows[] = {
           "true: clamp every element of U-hat to the body-frame box |f_xb| <= 0.5 N, "
           "|f_yb| <= 0.25 N, |f_T| <= 0.075 N m, rotated by the predicted attitude phi-hat(k+a)"),
   integer("controller.neighbor_timeout", "steps", 1, 1000000, 5,
-          "a neighbour whose newest prediction is this many steps older than the one due drops "
-          "out of the cooperative term (W_ij = 0) until it speaks again (realtime only: "
-          "lockstep never loses a sample)"),
+          "a neighbour whose newest prediction is more than this many steps older than the one "
+          "due, or no longer covers the rows this agent reads, drops out of the cooperative "
+          "term (W_ij = 0) until a usable one arrives"),
 
   list("agents", 1, "the ABSs (air-bearing spacecraft simulators)").make_required(),
   name("agents[].name", "the agent's name").make_required().also("unique"),
@@ -230,6 +234,31 @@ inline constexpr SchemaEntry kRows[] = {
   name("devices.actuator_gateways[].name", "the gateway's name").make_required().also("unique"),
   names("devices.actuator_gateways[].agents", "the agents whose boards this gateway drives")
       .make_required().also("non-empty"),
+
+  section("network",
+          "what the network does to the samples between the processes: seeded loss and "
+          "varying delay, the same in simulate and launch").defaults_to("a perfect network"),
+  seed("network.seed", 1, "seed of every loss and delay decision"),
+  list("network.impairments", 0,
+       "every entry whose filters match a sample applies to it: lost if any entry loses it, "
+       "the extra delays of the entries add").defaults_to("none"),
+  keyword("network.impairments[].flow", v::kFlows, "any",
+          "pose: sensor gateway to controller (s_i); prediction: controller to controller "
+          "(c_ij); command: controller to actuator (a_i); any: all three"),
+  names("network.impairments[].from",
+        "the agents the sample is about (pose, command) or sent by (prediction)")
+      .defaults_to("every agent"),
+  names("network.impairments[].to", "the receiving agents of a prediction")
+      .defaults_to("every agent").also("flow: prediction only"),
+  number("network.impairments[].loss", "", Interval{0.0, 1.0, true, true}, 0.0,
+         "probability that a sample never arrives (1: none arrives)"),
+  number("network.impairments[].burst", "samples", Interval{1.0, kInfinity, true, false}, 1.0,
+         "mean length of a run of lost samples; 1: independent losses, > 1: a two-state "
+         "Gilbert-Elliott chain with the same long-run loss")
+      .also("loss <= burst / (burst + 1) when burst > 1 and loss < 1"),
+  numbers("network.impairments[].extra_delay", 2, "steps", kNonNegative, {0, 0, 0},
+          "[min, max]: drawn per sample, uniform, added to the link's fixed delay")
+      .also("two integers, min <= max"),
 
   section("hosts", "where each process runs"),
   host("hosts.<process>",

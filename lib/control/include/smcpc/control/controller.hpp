@@ -19,7 +19,9 @@
 //   at x-hat(k+a|k-s) plus the last block of C-hat.
 // - The observer update (21) for the next step uses u(k-s), the oldest entry of
 //   U(k-s) (the newest command itself when tau = 0).
-// - Until every neighbour's prediction is present, C-hat is zero.
+// - Until every neighbour's prediction is present, C-hat is zero. A silent
+//   neighbour leaves the term (W_ij = 0, Gamma without it); with every
+//   neighbour silent, U-hat is gamma exactly, as with cooperation off.
 // - Neighbour predictions are indexed by absolute step: this controller reads
 //   the rows for steps k+a+1 ... k+a+N_y (eq. 31's I_Cij becomes a lookup).
 //
@@ -37,6 +39,7 @@
 #include <vector>
 
 #include "smcpc/control/abs_model.hpp"
+#include "smcpc/control/observer_history.hpp"
 #include "smcpc/control/predictor.hpp"
 #include "smcpc/control/reference.hpp"
 #include "smcpc/control/sliding_mode.hpp"
@@ -66,6 +69,8 @@ struct ControllerSpec {
   bool cooperation = true;
   bool saturation = false;
   ForceBox box;
+  /// Steps of observer memory for late measurements (observer_history.hpp).
+  std::size_t observer_history = 0;
 };
 
 /// A neighbour's latest prediction: rows of y-hat_j, oldest first, row r for
@@ -108,6 +113,19 @@ class AgentController {
   /// neighbour (in ControllerSpec::neighbors order).
   [[nodiscard]] StepStatus step(long k, const Vector3& y_measured,
                                 std::span<const NeighborPrediction> neighbors);
+  /// Step k without y(k-s) (late or lost): the observer's own prediction
+  /// C x-hat(k-s|k-s-1) stands in for it, so the estimate runs on the model
+  /// and the inputs applied.
+  [[nodiscard]] StepStatus step_without_measurement(long k,
+                                                    std::span<const NeighborPrediction> neighbors);
+  /// The measurement that step k (an earlier step) went without, arrived
+  /// late: the observer re-runs from step k (observer_history.hpp). False
+  /// when step k is older than the memory or had its measurement.
+  bool revise_measurement(long k, const Vector3& y_measured);
+
+  /// The absolute steps of the neighbour rows step k reads: k+a+1 ... k+a+N_y.
+  long first_row_needed(long k) const { return k + spec_.shape.a + 1; }
+  long last_row_needed(long k) const { return k + spec_.shape.a + spec_.shape.Ny; }
 
   // Results of the last step.
   long apply_step() const { return last_k_ + spec_.shape.a; }  ///< step of u-hat(k+a)
@@ -123,7 +141,7 @@ class AgentController {
   long first_prediction_step() const { return last_k_ + spec_.shape.a + 1; }
 
   // State, for the stability analysis and for tests.
-  const Vector6& observer_state() const { return x_hat_; }  ///< x-hat(k-s|k-s-1)
+  const Vector6& observer_state() const { return observer_.state(); }  ///< x-hat(k-s|k-s-1)
   const VectorX& past_inputs() const { return u_past_; }    ///< U(k-s), newest first
   void set_state(const Vector6& x_hat, const VectorX& u_past);
   void set_sat_mode(SatMode mode) { sat_mode_ = mode; }
@@ -134,6 +152,8 @@ class AgentController {
   const MatrixX& gamma_inverse() const { return gamma_inv_; }
 
  private:
+  StepStatus run(long k, const Vector3& y, bool measured,
+                 std::span<const NeighborPrediction> neighbors);
   void sliding_mode_law(long k, const Vector3& y);
   StepStatus cooperate(long k, std::span<const NeighborPrediction> neighbors);
   double saturate(double s, int axis) const;
@@ -141,7 +161,6 @@ class AgentController {
 
   ControllerSpec spec_;
   StackedPredictor pred_;
-  Matrix6 A_minus_LC_;
   MatrixX M_;          // (I + I_mJ S_q H_S + I_mJ S_c H_V)^-1
   MatrixX M_neg_mj_;   // -M I_mJ, so gamma = M_neg_mj w
   MatrixX gamma_inv_;  // Gamma^-1
@@ -164,8 +183,8 @@ class AgentController {
   std::vector<bool> silent_;
   SatMode sat_mode_ = SatMode::nominal;
 
-  // State.
-  Vector6 x_hat_ = Vector6::Zero();
+  // State: x-hat(k-s|k-s-1) lives in the observer.
+  ObserverHistory observer_;
   VectorX u_past_;
   long last_k_ = 0;
 

@@ -7,23 +7,29 @@
 // well.
 
 #include "smcpc/runtime/command_hold.hpp"
+#include "smcpc/runtime/impairment.hpp"
 #include "smcpc/runtime/contract.hpp"
 
 namespace smcpc::runtime {
 
 class ActuatorComponent {
  public:
-  ActuatorComponent(AgentId agent, Bus& bus);
+  /// `link`: network.impairments on this agent's commands (default: none).
+  ActuatorComponent(AgentId agent, Bus& bus, LinkImpairment link = {});
   ActuatorComponent(const ActuatorComponent&) = delete;
   ActuatorComponent& operator=(const ActuatorComponent&) = delete;
 
   /// Publishes the actuation for step k.
   void step(Step k);
+  /// Commands the network lost.
+  long commands_lost() const { return lost_; }
 
  private:
   AgentId agent_;
   Bus& bus_;
   CommandHold hold_;
+  LinkImpairment link_;
+  long lost_ = 0;
 };
 
 }  // namespace smcpc::runtime

@@ -11,7 +11,9 @@
 //    command computed at step k applies from k + a_i, as ActuatorComponent's
 //    delay line does.
 // 2. The freshest command held at k is the accepted command with the largest
-//    first step <= k (later arrivals win ties). Its age is k - first step.
+//    first step among those released by k (later arrivals win ties); one is
+//    released at its first step, or later when the network delayed it
+//    (on_command's `release`). Its age is k - first step.
 //    A command older than the one held is ignored (counted as outdated).
 // 3. Fresh: age 0, i.e. the controller's command for this very step arrived
 //    within the actuator-delay budget. Holding (late or lost commands): age
@@ -145,8 +147,11 @@ class ActuatorGatewayCore {
 
   /// A command from the bus. Commands for agents not served are ignored
   /// (std::nullopt, not counted); otherwise std::nullopt when it is kept or
-  /// outdated, the reason when it is rejected. Never throws.
-  std::optional<CommandReject> on_command(const CommandSample& command);
+  /// outdated, the reason when it is rejected. `release` (>= its step): the
+  /// first step it may be used (network.impairments' extra delay; default
+  /// its step). Never throws.
+  std::optional<CommandReject> on_command(const CommandSample& command,
+                                          std::optional<Step> release = std::nullopt);
 
   /// A pose from the bus: the attitude for rule 7. Non-finite or older poses,
   /// poses more than max_step_distance from the current step, and other

@@ -4,7 +4,10 @@
 // rule behind wrench frames), so that the two cannot drift apart:
 //
 // - Delay. A command's `step` already includes the actuator delay a_i (the
-//   controller stamps it k + a_i); it is released at the first step >= that.
+//   controller stamps it k + a_i); it is released at the first step >= that,
+//   or >= the release step given with it (network.impairments' extra delay,
+//   command_links.hpp). Of the commands released by a step the one with the
+//   newest stamp is held; released ones older than it are dropped.
 // - Hold. At step k the input is element k - step of the newest command
 //   released, its last element beyond its end (eq. 26); zero before any
 //   command has been released (u(k) = 0 for k < a_i), and zero while the
@@ -39,7 +42,9 @@ enum class CommandArrival : std::uint8_t {
 class CommandHold {
  public:
   /// Files a command (its agent is not looked at). Allocates (a copy).
-  CommandArrival push(const CommandSample& command);
+  CommandArrival push(const CommandSample& command) { return push(command, command.step); }
+  /// The same, released at step `release` (>= its step) instead of its step.
+  CommandArrival push(const CommandSample& command, Step release);
 
   /// Releases every command due by step k and returns u(k): f_x [N], f_y [N],
   /// f_T [N m], inertial frame. Steps increase from call to call.
@@ -53,7 +58,11 @@ class CommandHold {
   std::size_t pending() const noexcept { return pending_.size(); }
 
  private:
-  std::deque<CommandSample> pending_;  // ascending step, one per step
+  struct Pending {
+    Step release = 0;
+    CommandSample command;
+  };
+  std::deque<Pending> pending_;  // ascending release (arrival order within one), one per step
   std::optional<CommandSample> held_;
 };
 

@@ -12,6 +12,7 @@
 
 #include "smcpc/config/scenario.hpp"
 #include "smcpc/runtime/actuator_gateway_core.hpp"
+#include "smcpc/runtime/command_links.hpp"
 #include "smcpc/runtime/contract.hpp"
 #include "smcpc/runtime/sensor_gateway_core.hpp"
 #include "smcpc/runtime/table_plant_core.hpp"
@@ -43,6 +44,7 @@ class InProcessDevices {
   TablePlantCore plant_;
   SensorGatewayCore sensor_;
   ActuatorGatewayCore gateway_;
+  CommandLinks command_links_;  // network.impairments on the commands
 };
 
 }  // namespace smcpc::runtime

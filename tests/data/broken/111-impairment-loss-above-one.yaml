@@ -1,0 +1,12 @@
+# expect: 12:13: network.impairments[0].loss: expected
+name: broken
+timing: {sample_time: 0.2, duration: 10}
+clouds:
+  - {name: cloud-a, intra_delay: 1, agents: [abs1, abs2]}
+agents:
+  - {name: abs1, mass: 19.5, inertia: 0.198, sensor_delay: 1, actuator_delay: 1, neighbors: [abs2]}
+  - {name: abs2, mass: 19.4, inertia: 0.195, sensor_delay: 1, actuator_delay: 1, neighbors: [abs1]}
+network:
+  impairments:
+    - flow: pose
+      loss: 2

@@ -1,0 +1,11 @@
+# expect: 11:21: expected [min, max] with min <= max
+name: broken
+timing: {sample_time: 0.2, duration: 10}
+clouds:
+  - {name: cloud-a, intra_delay: 1, agents: [abs1, abs2]}
+agents:
+  - {name: abs1, mass: 19.5, inertia: 0.198, sensor_delay: 1, actuator_delay: 1, neighbors: [abs2]}
+  - {name: abs2, mass: 19.4, inertia: 0.195, sensor_delay: 1, actuator_delay: 1, neighbors: [abs1]}
+network:
+  impairments:
+    - {extra_delay: [3, 1]}
