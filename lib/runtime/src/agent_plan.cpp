@@ -97,7 +97,8 @@ std::vector<AgentPlan> plan_agents(const config::Scenario& sc) {
                              LinkImpairment(sc, config::Flow::prediction, j, i)});
     }
     p.pose_link = LinkImpairment(sc, config::Flow::pose, i, i);
-    spec.observer_history = static_cast<std::size_t>(kObserverMemorySteps + p.pose_link.max_extra());
+    spec.observer_history = static_cast<std::size_t>(kObserverMemorySteps) +
+                            static_cast<std::size_t>(p.pose_link.max_extra());
     p.command_link = LinkImpairment(sc, config::Flow::command, i, i);
     plans.push_back(std::move(p));
   }
