@@ -206,6 +206,7 @@ void CloudNode::finish(const service::StepsRun& run, const service::StepClock& c
       json.field("measurements_revised", c.measurements_revised());
       json.field("measurements_ignored", c.measurements_ignored());
       json.field("neighbor_dropouts", c.neighbor_dropouts());
+      json.field("warm_up_steps", c.warm_up_steps());
       json.end_object();
     }
     json.end_object();

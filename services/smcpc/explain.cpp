@@ -1,8 +1,10 @@
 // smcpc explain: what a control engineer checks before running a scenario.
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -63,9 +65,99 @@ void for_each_matrix(const control::AgentController& ctrl, F&& f) {
   f("M", ctrl.M()), f("Gamma_inv", ctrl.gamma_inverse());
 }
 
+// network.impairments: the loop at one constant extra delay e on every
+// impaired link (each link's own range clamps e), as the controller handles
+// it: a pose e steps late is a sensor delay of s + e that the observer's
+// re-run compensates (a controller compensating s + e, docs/network.md); a
+// prediction e late is c_ij + e, its rows looked up by step; a command e
+// late with controller.command_tail: hold is an actuator delay of a + e
+// applying the first element. Losses, and switching between delays from
+// sample to sample, are not covered.
+struct ImpairedVerdict {
+  int extra = 0;
+  control::LoopSpectrum spectrum;
+};
+
+struct ImpairedReport {
+  std::vector<ImpairedVerdict> verdicts;  // e = 0 .. the largest extra delay
+  bool lossy = false;                     // some link loses samples
+  bool predicted_tail_delayed = false;    // command_tail: predicted with late commands: not modelled
+};
+
+int clamp_extra(int e, const runtime::LinkImpairment& link) {
+  return std::clamp(e, link.min_extra(), link.max_extra());
+}
+
+ImpairedReport impaired_report(const std::vector<runtime::AgentPlan>& plans) {
+  ImpairedReport r;
+  int most = 0;
+  for (const auto& p : plans) {
+    most = std::max({most, p.pose_link.max_extra(), p.command_link.max_extra()});
+    r.lossy = r.lossy || p.pose_link.lossy() || p.command_link.lossy();
+    for (const auto& n : p.neighbors) {
+      most = std::max(most, n.link.max_extra());
+      r.lossy = r.lossy || n.link.lossy();
+    }
+    r.predicted_tail_delayed =
+        r.predicted_tail_delayed || (!p.hold_command_tail && p.command_link.max_extra() > 0);
+  }
+  if (most == 0 || r.predicted_tail_delayed) return r;
+  for (int e = 0; e <= most; ++e) {
+    auto loop = runtime::loop_agents(plans);
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      const auto& p = plans[i];
+      auto& la = loop[i];
+      const int pose = clamp_extra(e, p.pose_link);
+      la.s += pose;
+      la.spec.shape.s += pose;
+      la.a += clamp_extra(e, p.command_link);
+      for (std::size_t m = 0; m < p.neighbors.size(); ++m) la.c[m] += clamp_extra(e, p.neighbors[m].link);
+    }
+    r.verdicts.push_back({e, control::closed_loop_spectrum(loop)});
+  }
+  return r;
+}
+
+void write_impaired_json(runtime::JsonWriter& w, const ImpairedReport& r) {
+  w.key("impairments").begin_object();
+  w.field("losses_covered", false).field("switching_covered", false);
+  w.field("modelled", !r.predicted_tail_delayed);
+  w.key("constant_extra_delay").begin_array();
+  for (const auto& v : r.verdicts) {
+    w.begin_object().field("extra", v.extra).field("stable", v.spectrum.stable());
+    w.key("spectral_radius").begin_object();
+    for (size_t a = 0; a < 3; ++a) {
+      w.field(kAxes[a], std::max(v.spectrum.inside_band[a], v.spectrum.outside_band[a]));
+    }
+    w.end_object().end_object();
+  }
+  w.end_array().end_object();
+}
+
+void write_impaired_text(std::ostream& out, const ImpairedReport& r) {
+  out << "\nwith network.impairments:\n";
+  if (r.predicted_tail_delayed) {
+    out << "  commands are delayed with controller.command_tail: predicted: an actuator then "
+           "applies later elements of U-hat, which this analysis does not model; no verdict\n";
+  }
+  char line[256];
+  for (const auto& v : r.verdicts) {
+    std::snprintf(line, sizeof line,
+                  "  constant extra delay %d step(s): spectral radius x %.6f, y %.6f, phi %.6f: %s\n",
+                  v.extra, std::max(v.spectrum.inside_band[0], v.spectrum.outside_band[0]),
+                  std::max(v.spectrum.inside_band[1], v.spectrum.outside_band[1]),
+                  std::max(v.spectrum.inside_band[2], v.spectrum.outside_band[2]),
+                  v.spectrum.stable() ? "stable" : "UNSTABLE");
+    out << line;
+  }
+  out << "  each verdict holds for that delay held constant on every impaired link; switching "
+         "between delays from sample to sample"
+      << (r.lossy ? ", and lost samples," : "") << " are not covered by it\n";
+}
+
 void write_json(std::ostream& out, const config::Scenario& sc,
                 const std::vector<AgentReport>& reports, const control::LoopSpectrum& spec,
-                bool matrices) {
+                const ImpairedReport* impaired, bool matrices) {
   runtime::JsonWriter w(out);
   w.begin_object().field("scenario", sc.name).field("sample_time", sc.timing.sample_time);
   w.field("steps", static_cast<long long>(sc.timing.steps()));
@@ -132,12 +224,13 @@ void write_json(std::ostream& out, const config::Scenario& sc,
   for (size_t a = 0; a < 3; ++a) w.field(kAxes[a], spec.outside_band[a]);
   w.end_object();
   w.end_object();
+  if (impaired) write_impaired_json(w, *impaired);
   w.end_object();
 }
 
 void write_text(std::ostream& out, const config::Scenario& sc,
                 const std::vector<AgentReport>& reports, const control::LoopSpectrum& spec,
-                bool matrices) {
+                const ImpairedReport* impaired, bool matrices) {
   char line[256];
   std::snprintf(line, sizeof line, "scenario %s: T = %g s, %lld steps, %zu agents on %zu clouds\n",
                 sc.name.c_str(), sc.timing.sample_time, static_cast<long long>(sc.timing.steps()),
@@ -201,6 +294,7 @@ void write_text(std::ostream& out, const config::Scenario& sc,
   }
   out << (spec.stable() ? "verdict: stable\n"
                         : "verdict: UNSTABLE (simulate refuses it without --allow-unstable)\n");
+  if (impaired) write_impaired_text(out, *impaired);
 }
 
 }  // namespace
@@ -225,10 +319,13 @@ int run_explain(const Args& args) {
     reports.push_back(r);
   }
   const auto spectrum = control::closed_loop_spectrum(runtime::loop_agents(plans));
+  std::optional<ImpairedReport> impaired;
+  if (!scenario->network.impairments.empty()) impaired = impaired_report(plans);
+  const ImpairedReport* imp = impaired ? &*impaired : nullptr;
   if (args.json) {
-    write_json(std::cout, *scenario, reports, spectrum, args.matrices);
+    write_json(std::cout, *scenario, reports, spectrum, imp, args.matrices);
   } else {
-    write_text(std::cout, *scenario, reports, spectrum, args.matrices);
+    write_text(std::cout, *scenario, reports, spectrum, imp, args.matrices);
   }
   return 0;
 }

@@ -8,7 +8,8 @@ set(_e2e_port 47700)
 set(_e2e_cases
     lockstep-table-fastdds lockstep-table-cyclonedds lockstep-table-mixed
     lockstep-paper-fastdds lockstep-paper-cyclonedds lockstep-paper-mixed
-    lockstep-30 realtime sigint kill-gateway bad-config two-hosts
+    lockstep-30 realtime sigint kill-gateway kill-recorder-fastdds
+    kill-recorder-cyclonedds kill-sensor kill-cloud bad-config two-hosts
     impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
     kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed)
 foreach(case ${_e2e_cases})
@@ -17,7 +18,7 @@ foreach(case ${_e2e_cases})
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case} ${_e2e_domain} ${_e2e_port})
   set_tests_properties(e2e_${case} PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
-  if(case MATCHES "^(realtime|sigint|kill-gateway)$")
+  if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud)$")
     set_tests_properties(e2e_${case} PROPERTIES RUN_SERIAL TRUE)
   endif()
   math(EXPR _e2e_domain "${_e2e_domain} + 1")

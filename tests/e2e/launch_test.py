@@ -26,6 +26,7 @@ cases:
                           file:line:column message
 """
 import json
+import math
 import re
 import os
 import signal
@@ -292,6 +293,78 @@ IMPAIRED = ["--set", "network={seed: 11, impairments: ["
             "{flow: command, loss: 0.1, extra_delay: [0, 1]}]}"]
 
 
+def kill_mid_run(config, out, duration, kind, marker, after_progress, node_arg=False,
+                 vendor="cyclonedds"):
+    """A realtime launch with launch.restart.<kind>: on-failure, and the
+    process whose command line has `marker` killed with SIGKILL after
+    `after_progress` progress lines (seconds, about). Returns the launch's
+    stdout and stderr, and the step of the last progress line before the kill.
+    Fails unless the run then completes with exit 0."""
+    sets = common_sets(duration, "realtime") + vendor_sets(vendor) + [
+        "--set", f"launch.restart={{{kind}: {{policy: on-failure, retries: 2, backoff: 0.5}}}}"]
+    p = subprocess.Popen([LAUNCH, "launch", config, "--out", out] + sets,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    victim, seen, step = None, 0, 0
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and victim is None:
+        line = p.stdout.readline()
+        if not line:
+            break
+        m = re.search(r"progress step=(\d+)/", line)
+        if not m:
+            continue
+        seen += 1
+        step = int(m.group(1))
+        if seen < after_progress:
+            continue
+        for pid in own_processes():
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                args = f.read().split(b"\0")
+            if any(a.endswith(marker) or (node_arg and a == marker) for a in args):
+                victim = pid
+    if victim is None:
+        p.kill()
+        fail(f"no {kind} process found mid-run")
+    os.kill(victim, signal.SIGKILL)
+    print(f"killed {kind} (pid {victim}) at progress step {step}")
+    outs, err = p.communicate(timeout=180)
+    print(outs[-1500:], err[-1500:], sep="\n")
+    if p.returncode != 0:
+        fail(f"the run did not complete after the restart (exit {p.returncode})")
+    return outs, err, step
+
+
+def trajectory_rows(out):
+    """trajectory.csv as {(step, agent): {column: float}}."""
+    rows = {}
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        header = f.readline().strip().split(",")
+        for line in f:
+            r = dict(zip(header, line.strip().split(",")))
+            rows[(int(r["step"]), r["agent"])] = {
+                k: float(v) for k, v in r.items() if k not in ("agent", "step")}
+    return rows
+
+
+def formation_error(rows, k):
+    """max over agent pairs of the distance between their position errors."""
+    agents = sorted({a for (step, a) in rows if step == k})
+    err = {a: (rows[(k, a)]["x"] - rows[(k, a)]["x_ref"], rows[(k, a)]["y"] - rows[(k, a)]["y_ref"])
+           for a in agents}
+    return max((math.hypot(err[a][0] - err[b][0], err[a][1] - err[b][1])
+                for i, a in enumerate(agents) for b in agents[i + 1:]), default=0.0)
+
+
+def check_formation_settles(out, band):
+    with open(os.path.join(out, "summary.json")) as f:
+        formation = json.load(f)["formation"]
+    print("formation:", formation)
+    for axis in ("x", "y"):
+        steady = formation[axis]["steady_state_error"]
+        if steady is None or steady > band:
+            fail(f"formation {axis}: steady-state error {steady} m, above {band} m")
+
+
 def kernel_loss(config, vendor):
     """lockstep under 10 % kernel loss of every UDP datagram (DDS and device
     frames alike), in a private network namespace with its own loopback: the
@@ -464,6 +537,61 @@ def main():
         if missing["abs2"] < 1 or missing["abs1"] != 0 or missing["abs3"] != 0:
             fail(f"expected missing valve frames for abs2 only: {missing}")
         valves_closed_meanwhile(out, stats(out, "plant")["missing_step_log"]["abs2"])
+    elif CASE.startswith("kill-recorder-"):
+        # The truth topic is transient-local with the whole run in its
+        # history: a recorder restarted mid-run is sent every step it missed.
+        out = os.path.join(WORK, CASE)
+        outs, err, _ = kill_mid_run(example, out, 30, "recorder", b"smcpc-recorder", 5,
+                                    vendor=CASE.rsplit("-", 1)[1])
+        if "recorder was restarted 1 time(s)" not in outs + err:
+            fail("the launcher did not say that it restarted the recorder")
+        rows = trajectory_rows(out)
+        if len(rows) != 150 * 3:  # 30 s at T = 0.2 s, three agents
+            fail(f"trajectory.csv has {len(rows)} rows, expected {150 * 3}")
+        print(f"kill-recorder: restarted once, trajectory.csv has all {len(rows)} rows")
+    elif CASE == "kill-sensor":
+        # The controllers run on their observers while no pose comes, and
+        # take the poses again after the gateway's restart.
+        out = os.path.join(WORK, CASE)
+        outs, err, _ = kill_mid_run(example, out, 40, "sensor-gateway",
+                                    b"smcpc-sensor-gateway", 10)
+        if "sensor-gateway was restarted 1 time(s)" not in outs + err:
+            fail("the launcher did not say that it restarted the sensor gateway")
+        for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
+            for name, a in stats(out, node)["agents"].items():
+                print(node, name, {k: a[k] for k in ("measurements_missing", "poses_lost")})
+                if a["measurements_missing"] < 3:
+                    fail(f"{name}: no step ran on the observer while the gateway was down")
+        check_formation_settles(out, 0.05)
+    elif CASE == "kill-cloud":
+        # The restarted node's controllers warm up on two consecutive poses
+        # and take over without a kick.
+        out = os.path.join(WORK, CASE)
+        outs, err, killed_at = kill_mid_run(example, out, 40, "cloud-node",
+                                            b"cloud-a", 13, node_arg=True)
+        if "cloud-a was restarted 1 time(s)" not in outs + err:
+            fail("the launcher did not say that it restarted cloud-a")
+        rows = trajectory_rows(out)
+        fail_safe = 3  # devices.fail_safe_steps
+        steps = max(k for k, _ in rows) + 1
+        closed = {}
+        for agent in ("abs1", "abs2"):
+            zero = [k for k in range(killed_at, steps)
+                    if all(abs(rows[(k, agent)][c]) < 1e-12 for c in ("fx", "fy", "torque"))]
+            if not zero or zero[0] > killed_at + fail_safe + 10:
+                fail(f"{agent}: valves not closed within fail_safe_steps of the kill "
+                     f"(progress step {killed_at}; closed from {zero[:1]})")
+            closed[agent] = zero
+        resumed = min(next(k for k in range(closed[a][0], steps) if k not in closed[a])
+                      for a in closed)
+        at_kill = formation_error(rows, killed_at)
+        after = max(formation_error(rows, k) for k in range(resumed, steps))
+        print(f"kill-cloud: killed near step {killed_at} (formation error {at_kill:.4f} m), "
+              f"valves closed from {closed['abs1'][0]}, resumed at {resumed}; "
+              f"largest formation error after: {after:.4f} m")
+        if after > at_kill + 0.01:
+            fail(f"a kick: the formation error after the restart reached {after:.4f} m, "
+                 f"more than 1 cm above its {at_kill:.4f} m at the kill")
     elif CASE == "bad-config":
         bad = os.path.join(WORK, "bad.yaml")
         with open(example) as f:

@@ -234,6 +234,32 @@ class Explain(unittest.TestCase):
         self.assertIs(doc["stability"]["stable"], False)
         self.assertGreaterEqual(doc["stability"]["spectral_radius"]["phi"], 1.0)
 
+    def test_impairments_get_a_verdict_per_constant_extra_delay(self):
+        net = "network={impairments: [{loss: 0.2, extra_delay: [0, 2]}]}"
+        plain = json.loads(run("explain", EXPERIMENT, "--json").stdout)
+        self.assertNotIn("impairments", plain)
+        r = run("explain", EXPERIMENT, "--json", "--set", net)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        imp = json.loads(r.stdout)["impairments"]
+        self.assertIs(imp["modelled"], True)
+        self.assertIs(imp["losses_covered"], False)
+        self.assertIs(imp["switching_covered"], False)
+        verdicts = imp["constant_extra_delay"]
+        self.assertEqual([v["extra"] for v in verdicts], [0, 1, 2])
+        # No extra delay is the loop without impairments.
+        self.assertEqual(verdicts[0]["spectral_radius"], plain["stability"]["spectral_radius"])
+        # More delay, a different loop.
+        self.assertNotEqual(verdicts[2]["spectral_radius"], verdicts[0]["spectral_radius"])
+        text = run("explain", EXPERIMENT, "--set", net).stdout
+        self.assertIn("constant extra delay 2 step(s)", text)
+        self.assertIn("are not covered", text)
+        # Late commands with the predicted tail: not modelled, no verdict.
+        r = run("explain", EXPERIMENT, "--json", "--set", net,
+                "--set", "controller.command_tail=predicted")
+        imp = json.loads(r.stdout)["impairments"]
+        self.assertIs(imp["modelled"], False)
+        self.assertEqual(imp["constant_extra_delay"], [])
+
     def test_matrices_are_printed_on_request(self):
         r = run("explain", EXPERIMENT, "--json", "--matrices")
         doc = json.loads(r.stdout)

@@ -1,8 +1,9 @@
 // The paper's experiment on an impaired network (network.impairments), in
 // process: no impairment leaves the run as it was, the same seed gives the
 // same run and another seed another, losing every prediction is exactly
-// cooperation off, and SMCPC holds the formation under 20 % loss on every
-// flow with up to two steps of extra delay on poses and predictions.
+// cooperation off, and SMCPC holds the formation under 20 % loss with up to
+// two steps of extra delay on every flow; late commands are harmless only
+// with controller.command_tail: hold.
 
 #include <gtest/gtest.h>
 
@@ -47,15 +48,9 @@ bool same(const runtime::Trajectory& a, const runtime::Trajectory& b) {
   return true;
 }
 
-// 20 % loss on every flow, up to two steps of extra delay on poses and
-// predictions. (Extra delay on commands is not in: the actuator then applies
-// later elements of a sequence, whose switching terms alternate in sign
-// (S_gn), and the tracking error grows; docs/network.md.)
+// The case: 20 % loss and up to two steps of extra delay on every flow.
 const std::string kLossy =
-    "network:\n  seed: 3\n  impairments:\n"
-    "    - {flow: pose, loss: 0.2, extra_delay: [0, 2]}\n"
-    "    - {flow: prediction, loss: 0.2, extra_delay: [0, 2]}\n"
-    "    - {flow: command, loss: 0.2}\n";
+    "network:\n  seed: 3\n  impairments:\n    - {loss: 0.2, extra_delay: [0, 2]}\n";
 
 TEST(ImpairedSimulation, AnEmptyListIsThePerfectNetwork) {
   const auto perfect = simulate(experiment("", {"timing.duration=60"}));
@@ -102,6 +97,24 @@ TEST(ImpairedSimulation, TheFormationHoldsUnderLossAndDelay) {
       EXPECT_LT(a.axes[static_cast<size_t>(axis)].steady_state, 0.05) << a.name << " " << axis;
     }
   }
+}
+
+// Every command one step late: the actuator applies the second element of
+// each sequence. With the default hold that is the first one again; with
+// the predicted tail it carries the switching term with the other sign.
+TEST(ImpairedSimulation, LateCommandsNeedTheHeldTail) {
+  const std::string late = "network: {impairments: [{flow: command, extra_delay: [1, 1]}]}\n";
+  const auto hold = runtime::summarize("hold", simulate(experiment(late)));
+  const auto predicted = runtime::summarize(
+      "predicted", simulate(experiment(late, {"controller.command_tail=predicted"})));
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_LT(hold.agents[0].axes[static_cast<size_t>(axis)].steady_state, 0.05) << axis;
+    EXPECT_GT(predicted.agents[0].axes[static_cast<size_t>(axis)].steady_state, 0.5) << axis;
+  }
+  // On a perfect network the tail is never applied: the same run either way.
+  EXPECT_TRUE(same(simulate(experiment("", {"timing.duration=60"})),
+                   simulate(experiment("", {"timing.duration=60",
+                                            "controller.command_tail=predicted"}))));
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ static_assert(schema_enum_is("timing.clock", Clock::lockstep, "lockstep") &&
               schema_enum_is("timing.clock", Clock::realtime, "realtime"));
 static_assert(schema_enum_is("controller.observer.kind", ObserverKind::kalman, "kalman") &&
               schema_enum_is("controller.observer.kind", ObserverKind::poles, "poles"));
+static_assert(schema_enum_is("controller.command_tail", CommandTail::hold, "hold") &&
+              schema_enum_is("controller.command_tail", CommandTail::predicted, "predicted"));
 
 /// Relative tolerance for "duration is a whole number of steps".
 constexpr double kStepTolerance = 1e-9;
@@ -271,6 +273,7 @@ class Parser {
     r_.read(*m, schema_at("controller.prediction"), into.prediction);
     r_.read(*m, schema_at("controller.cooperation"), into.cooperation);
     r_.read(*m, schema_at("controller.saturation"), into.saturation);
+    r_.read(*m, schema_at("controller.command_tail"), into.command_tail);
     r_.read(*m, schema_at("controller.neighbor_timeout"), into.neighbor_timeout);
   }
 

@@ -68,6 +68,7 @@ std::vector<AgentPlan> plan_agents(const config::Scenario& sc) {
     p.a = ag.actuator_delay;
     p.s = ag.sensor_delay;
     p.neighbor_timeout = cc.neighbor_timeout;
+    p.hold_command_tail = cc.command_tail == config::CommandTail::hold;
     p.plant = control::make_abs_model(ag.mass, ag.inertia, T);
     p.initial = {ag.initial.x, ag.initial.y, ag.initial.phi};
 

@@ -93,10 +93,26 @@ bool ControllerComponent::take_poses(Step k) {
                    "so far)",
                    plan_.name, k, p.step, measurements_ignored_);
     }
+    before_ = measured_;
+    before_step_ = measured_step_;
     measured_ = y;
     measured_step_ = p.step;
   }
   return now;
+}
+
+bool ControllerComponent::warm_start(Step k) {
+  const Step due = k - plan_.s;
+  if (measured_step_ != due || before_step_ != due - 1 || due < 1) return false;
+  // x-hat(k-s|k-s-1): the pose of k - s and the velocity of the last step.
+  control::Vector6 x;
+  x.head<3>() = measured_;
+  x.tail<3>() = (measured_ - before_) / plan_.controller.model.T;
+  core_.set_state(x, control::VectorX::Zero(core_.past_inputs().size()));
+  spdlog::info("agent={} step={} started mid-run after {} steps: observer from the poses of steps "
+               "{} and {}",
+               plan_.name, k, warm_up_steps_, due - 1, due);
+  return true;
 }
 
 void ControllerComponent::update_neighbor(Step k, std::size_t n) {
@@ -143,8 +159,19 @@ void ControllerComponent::update_neighbor(Step k, std::size_t n) {
 }
 
 control::StepStatus ControllerComponent::step(Step k) {
+  if (first_step_ < 0) {
+    first_step_ = k;
+    warming_ = k > 0;
+  }
   const bool now = take_poses(k);
   for (size_t n = 0; n < neighbor_lines_.size(); ++n) update_neighbor(k, n);
+  if (warming_) {
+    if (!warm_start(k)) {
+      ++warm_up_steps_;
+      return control::StepStatus::cooperation_waiting;  // nothing computed, nothing published
+    }
+    warming_ = false;
+  }
   control::StepStatus status = control::StepStatus::ok;
   if (k - plan_.s < 0) {
     // Before the first measurement is due (k < s_i) the agent is at rest at
@@ -172,6 +199,11 @@ control::StepStatus ControllerComponent::step(Step k) {
       command_.inputs[(3 * static_cast<size_t>(b)) + static_cast<size_t>(axis)] =
           u_hat[3 * (blocks - 1 - b) + axis];
     }
+  }
+  if (plan_.hold_command_tail) {
+    // What an actuator applies while newer commands are late or lost: the
+    // first element again (see the header).
+    for (std::size_t i = 3; i < command_.inputs.size(); ++i) command_.inputs[i] = command_.inputs[i % 3];
   }
   bus_.publish(command_);
 

@@ -51,6 +51,7 @@ LinkImpairment::LinkImpairment(const config::Scenario& sc, config::Flow flow, in
     r.lo = c.extra_delay[0];
     r.hi = c.extra_delay[1];
     max_extra_ += r.hi;
+    min_extra_ += r.lo;
     rules_.push_back(std::move(r));
   }
 }

@@ -165,5 +165,38 @@ TEST(ControllerComponent, LostSamplesAreCounted) {
   EXPECT_EQ(all[1]->pose_due(20), 20 - plans[1].s);
 }
 
+// Started mid-run (a cloud node restarted in realtime), a controller waits
+// for two consecutive poses, publishing nothing, and starts its observer on
+// them instead of at the rest pose: no kick.
+TEST(ControllerComponent, StartedMidRunWarmsUpOnTwoPoses) {
+  auto plan = paper_plans()[0];
+  plan.controller.cooperation = false;
+  plan.neighbors.clear();
+  plan.controller.neighbors.clear();
+  transport::InProcessBus bus;
+  long commands = 0;
+  bus.subscribe(Handler<CommandSample>([&](const CommandSample&) { ++commands; }));
+  ControllerComponent c(plan, bus);
+  const double T = plan.controller.model.T;
+  auto x_of = [](Step j) { return 1.5 + 0.01 * static_cast<double>(j); };  // 0.01 m per step
+  const Step k0 = 50;
+  // The sensor gateway lives on: only poses from step k0 - s + 1 on reach the new node.
+  for (Step k = k0; k < k0 + 5; ++k) {
+    bus.publish(PoseSample{0, k - plan.s, x_of(k - plan.s), 2.0, 0.0});
+    static_cast<void>(c.step(k));
+    if (k == k0) {
+      EXPECT_EQ(commands, 0);  // one pose only: still waiting
+      EXPECT_EQ(c.warm_up_steps(), 1);
+    }
+  }
+  EXPECT_EQ(c.warm_up_steps(), 1);
+  EXPECT_EQ(commands, 4);
+  // The observer is where the agent is and moves as it does.
+  const Step m = k0 + 4 - plan.s;  // the newest pose used
+  EXPECT_NEAR(c.core().observer_state()[0], x_of(m + 1), 0.01);
+  EXPECT_NEAR(c.core().observer_state()[3], 0.01 / T, 0.01);  // at rest it would be 0
+  EXPECT_EQ(c.measurements_missing(), 0);
+}
+
 }  // namespace
 }  // namespace smcpc::runtime

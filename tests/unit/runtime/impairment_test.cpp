@@ -114,6 +114,8 @@ TEST(Impairment, ExtraDelaysStayInRangeAndAdd) {
   LinkImpairment command(s, Flow::command, 0, 0);
   EXPECT_EQ(pose.max_extra(), 5);
   EXPECT_EQ(command.max_extra(), 3);
+  EXPECT_EQ(pose.min_extra(), 3);
+  EXPECT_EQ(command.min_extra(), 1);
   std::map<int, int> seen;
   for (Step j = 0; j < 3000; ++j) {
     const Delivery p = pose.at(j);

@@ -20,6 +20,7 @@ QosPolicy QosPolicy::defaults(int depth) {
   for (auto& q : p.topics) q.depth = depth;
   p[Topic::status].deadline_s = 1.0;
   p[Topic::status].liveliness_s = 2.0;
+  p[Topic::truth].transient_local = true;
   return p;
 }
 

@@ -31,8 +31,15 @@ QosPtr make_qos(Topic topic, const TopicQos& q) {
   } else {
     dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
   }
-  dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(qos.get(),
+                      q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, q.depth);
+  // What a transient-local writer keeps for late readers is its durability
+  // service's history (depth 1 by default), not its own: make it the same.
+  if (q.transient_local) {
+    dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, q.depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  }
   dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
                            DDS_LENGTH_UNLIMITED);
   if (deadline > 0) dds_qset_deadline(qos.get(), deadline);

@@ -55,7 +55,8 @@ void apply_qos(Q& q, const TopicQos& t) {
   q.reliability().kind =
       t.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.reliability().max_blocking_time = seconds(0.1);
-  q.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind =
+      t.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = t.depth;
   q.resource_limits().max_instances = kMaxInstances;

@@ -74,6 +74,9 @@ struct Link {
 
 enum class ObserverKind { kalman, poles };
 
+/// controller.command_tail: the elements after the first of a published command.
+enum class CommandTail { hold, predicted };
+
 struct ObserverConfig {
   ObserverKind kind = schema_default_enum<ObserverKind>("controller.observer.kind");
   Vec3 process_noise = schema_default_numbers<3>("controller.observer.process_noise");
@@ -95,6 +98,7 @@ struct ControllerConfig {
   bool prediction = schema_default_bool("controller.prediction");
   bool cooperation = schema_default_bool("controller.cooperation");
   bool saturation = schema_default_bool("controller.saturation");
+  CommandTail command_tail = schema_default_enum<CommandTail>("controller.command_tail");
   /// controller.neighbor_timeout [steps].
   int neighbor_timeout = schema_default_int("controller.neighbor_timeout");
 };

@@ -39,6 +39,7 @@ inline constexpr std::string_view kPlantModels[] = {"discrete", "table"};
 inline constexpr std::string_view kPolicies[] = {"never", "on-failure"};
 inline constexpr std::string_view kAxes[] = {"x", "y", "phi"};
 inline constexpr std::string_view kAuto[] = {"auto"};
+inline constexpr std::string_view kCommandTails[] = {"hold", "predicted"};
 // What an impairment applies to (network.impairments[].flow).
 inline constexpr std::string_view kFlows[] = {"pose", "prediction", "command", "any"};
 }  // namespace schema_values
@@ -124,6 +125,11 @@ inline constexpr SchemaEntry kRows[] = {
   boolean("controller.saturation", false,
           "true: clamp every element of U-hat to the body-frame box |f_xb| <= 0.5 N, "
           "|f_yb| <= 0.25 N, |f_T| <= 0.075 N m, rotated by the predicted attitude phi-hat(k+a)"),
+  keyword("controller.command_tail", v::kCommandTails, "hold",
+          "what a published command carries after its first element, which an actuator applies "
+          "only while newer commands are late or lost: hold: the first element again; "
+          "predicted: U-hat's later elements as eq. 38 computes them (their switching terms "
+          "alternate in sign, S_gn, and drive the agent off its reference when applied)"),
   integer("controller.neighbor_timeout", "steps", 1, 1000000, 5,
           "a neighbour whose newest prediction is more than this many steps older than the one "
           "due, or no longer covers the rows this agent reads, drops out of the cooperative "

@@ -28,6 +28,9 @@ struct AgentPlan {
   int a = 0;                 ///< real actuator delay [steps]
   int s = 0;                 ///< real sensor delay [steps]
   int neighbor_timeout = 5;  ///< controller.neighbor_timeout [steps]
+  /// controller.command_tail: hold (the first element repeated) or the
+  /// predicted U-hat after the first element.
+  bool hold_command_tail = true;
   std::vector<NeighborLinkPlan> neighbors;
   LinkImpairment pose_link;     ///< network.impairments on i's poses (sensor to controller)
   LinkImpairment command_link;  ///< network.impairments on i's commands (controller to actuator)

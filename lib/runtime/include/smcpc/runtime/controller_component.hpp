@@ -7,6 +7,25 @@
 // (impairment.hpp): a lost sample is dropped and counted, a late one is
 // pushed e steps further down its delay line.
 //
+// The command published at step k is U-hat oldest first from step k + a_i.
+// An actuator applies its first element when the command is fresh, and its
+// element for the step while newer ones are late or lost (eq. 26). With
+// controller.command_tail: hold (the default) every later element is the
+// first one again, a zero-order hold: U-hat's own later elements carry the
+// switching term with alternating signs (S_gn), and applied they drive the
+// agent off its reference (docs/network.md measures it). On a network that
+// delivers every command on time only the first element is ever applied, so
+// the choice changes nothing there.
+//
+// Restarted mid-run (its first step k0 > 0: a cloud node that died and came
+// back in realtime), the controller does not start from the rest pose. It
+// waits, publishing nothing (the actuator stays fail-safe, the neighbours
+// see it silent), until it holds the poses of two consecutive steps m - 1,
+// m with m = k - s_i, and starts its observer there: position y(m),
+// velocity (y(m) - y(m-1)) / T, and zero past inputs, which is what the
+// valves applied while the actuator was fail-safe. So it takes over without
+// a kick (bumpless); docs/network.md.
+//
 // What the controller does with what actually arrives (docs/network.md):
 // - Pose. Of the poses released by k, those newer than the newest one used
 //   are taken in step order (an older one is ignored). The pose of k - s_i
@@ -62,12 +81,15 @@ class ControllerComponent {
   long predictions_lost() const { return predictions_lost_; }
   /// Times a neighbour dropped out of the cooperative term.
   long neighbor_dropouts() const { return neighbor_dropouts_; }
+  /// Steps it waited for two consecutive poses after a start mid-run.
+  long warm_up_steps() const { return warm_up_steps_; }
   const control::AgentController& core() const { return core_; }
 
  private:
   void on_pose(const PoseSample& p);
   void on_prediction(const PredictionSample& p);
   bool take_poses(Step k);  // true: the pose of k - s_i is there
+  bool warm_start(Step k);  // started mid-run: true once the observer could start
   void update_neighbor(Step k, std::size_t n);
 
   AgentPlan plan_;
@@ -87,6 +109,11 @@ class ControllerComponent {
   long poses_lost_ = 0;
   long predictions_lost_ = 0;
   long neighbor_dropouts_ = 0;
+  long warm_up_steps_ = 0;
+  Step first_step_ = -1;   // the first step run
+  bool warming_ = false;   // started mid-run, observer not started yet
+  Step before_step_ = -1;  // the pose before the newest one used, while warming
+  control::Vector3 before_;
   CommandSample command_;
   PredictionSample prediction_;
 };

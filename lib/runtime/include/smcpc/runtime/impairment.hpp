@@ -48,6 +48,8 @@ class LinkImpairment {
   bool perfect() const noexcept { return rules_.empty(); }
   /// The largest extra delay any sample can get [steps].
   int max_extra() const noexcept { return max_extra_; }
+  /// The smallest extra delay every sample gets [steps].
+  int min_extra() const noexcept { return min_extra_; }
   /// Whether any entry can lose a sample.
   bool lossy() const noexcept;
 
@@ -74,6 +76,7 @@ class LinkImpairment {
   int receiver_ = 0;
   std::vector<Rule> rules_;
   int max_extra_ = 0;
+  int min_extra_ = 0;
   // newest_usable's memory: every step below settled_to_ is known, and the
   // newest of them that is not lost is settled_newest_ (-1: none).
   Step settled_to_ = 0;

@@ -20,9 +20,13 @@ using bus::Topic;
 std::string_view topic_name(Topic t);
 
 /// QoS of one topic. Reliable, volatile, keep-last by default; the status
-/// topic also carries a deadline and an automatic liveliness lease.
+/// topic also carries a deadline and an automatic liveliness lease, and the
+/// truth topic is transient-local (a recorder that starts late, or again
+/// after a crash, is sent the writer's history: the whole run, with the
+/// depth service::dds_options gives it).
 struct TopicQos {
   bool reliable = true;
+  bool transient_local = false;  ///< false: volatile
   int depth = 16;             ///< keep-last history depth [samples], >= 1
   double deadline_s = 0.0;    ///< 0: none; else the longest gap between samples of a key [s]
   double liveliness_s = 0.0;  ///< 0: none; else the automatic liveliness lease [s]
@@ -36,7 +40,7 @@ struct QosPolicy {
   const TopicQos& operator[](Topic t) const { return topics[t]; }
 
   /// Reliable, volatile, keep-last `depth` everywhere; status with a 1 s
-  /// deadline and a 2 s liveliness lease.
+  /// deadline and a 2 s liveliness lease; truth transient-local.
   static QosPolicy defaults(int depth = 16);
 };
 
