@@ -11,14 +11,14 @@ set(_e2e_cases
     lockstep-30 realtime sigint kill-gateway kill-recorder-fastdds
     kill-recorder-cyclonedds kill-sensor kill-cloud bad-config two-hosts
     impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
-    kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed)
+    kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed kernel-loss-realtime)
 foreach(case ${_e2e_cases})
   add_test(NAME e2e_${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.py
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case} ${_e2e_domain} ${_e2e_port})
   set_tests_properties(e2e_${case} PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
-  if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud)$")
+  if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud|kernel-loss-realtime)$")
     set_tests_properties(e2e_${case} PROPERTIES RUN_SERIAL TRUE)
   endif()
   math(EXPR _e2e_domain "${_e2e_domain} + 1")

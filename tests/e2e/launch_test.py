@@ -366,9 +366,10 @@ def check_formation_settles(out, band):
 
 
 def kernel_loss(config, vendor):
-    """lockstep under 10 % kernel loss of every UDP datagram (DDS and device
-    frames alike), in a private network namespace with its own loopback: the
-    trajectory still equals simulate's. The namespace lives as long as the
+    """10 % kernel loss of every UDP datagram (DDS and device frames alike),
+    in a private network namespace with its own loopback. lockstep (vendor
+    fastdds, cyclonedds or mixed): the trajectory still equals simulate's.
+    "realtime" (Cyclone DDS): the run completes and the formation settles. The namespace lives as long as the
     child below, so nothing is left behind even when it fails."""
     if os.environ.get("SMCPC_E2E_IN_NETNS") != "1":
         env = dict(os.environ, SMCPC_E2E_IN_NETNS="1")
@@ -385,7 +386,20 @@ def kernel_loss(config, vendor):
         p = run(cmd, 30)
         if p.returncode != 0:
             fail(f"{' '.join(cmd)}: {p.stderr.strip()}")
-    equal_to_simulate(config, common_sets(60) + vendor_sets(vendor), CASE)
+    if vendor == "realtime":
+        # Nothing resends in realtime: a lost frame or sample is missing,
+        # and the controllers run on what arrives. The run must complete and
+        # the formation settle.
+        out = os.path.join(WORK, CASE)
+        p = launch(config, common_sets(60, "realtime") + vendor_sets("cyclonedds"), out)
+        if p.returncode != 0:
+            fail("the realtime run under kernel loss did not complete")
+        for node in ("cloud-node_cloud-a", "cloud-node_cloud-b"):
+            for name, a in stats(out, node)["agents"].items():
+                print(node, name, {k: a[k] for k in ("measurements_missing", "neighbor_dropouts")})
+        check_formation_settles(out, 0.05)
+    else:
+        equal_to_simulate(config, common_sets(60) + vendor_sets(vendor), CASE)
     p = run(["nft", "list", "chain", "inet", "smcpc_loss", "in"], 30)
     dropped = re.search(r"counter packets (\d+)", p.stdout)
     print("kernel dropped:", dropped.group(0) if dropped else p.stdout)

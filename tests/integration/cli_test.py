@@ -246,8 +246,11 @@ class Explain(unittest.TestCase):
         self.assertIs(imp["switching_covered"], False)
         verdicts = imp["constant_extra_delay"]
         self.assertEqual([v["extra"] for v in verdicts], [0, 1, 2])
-        # No extra delay is the loop without impairments.
-        self.assertEqual(verdicts[0]["spectral_radius"], plain["stability"]["spectral_radius"])
+        # No extra delay is the loop without impairments, to rounding: the
+        # lossy links' longer prediction packets add states, not dynamics.
+        for axis in ("x", "y", "phi"):
+            self.assertAlmostEqual(verdicts[0]["spectral_radius"][axis],
+                                   plain["stability"]["spectral_radius"][axis], places=9)
         # More delay, a different loop.
         self.assertNotEqual(verdicts[2]["spectral_radius"], verdicts[0]["spectral_radius"])
         text = run("explain", EXPERIMENT, "--set", net).stdout
