@@ -169,10 +169,7 @@ class ActuatorGateway final : public service::Daemon {
 
 ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunMember& member,
                                  std::vector<runtime::GatewayAgent> agents)
-    : scenario_(scenario),
-      member_(member),
-      agents_(std::move(agents)),
-      command_links_(scenario) {
+    : scenario_(scenario), member_(member), agents_(std::move(agents)), command_links_(scenario) {
   const bool lockstep = scenario.timing.clock == config::Clock::lockstep;
   if (scenario.plant.model == config::PlantModel::table) {
     valves_.emplace(agents_, runtime::gateway_options(scenario));

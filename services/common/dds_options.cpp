@@ -21,8 +21,8 @@ DdsOptions dds_options(const config::Scenario& sc) {
   // history only while it is still there. Unless configured, the history
   // holds the whole run (each agent's every step, at most 100000).
   constexpr long kMostTruth = 100000;
-  o.qos[Topic::truth].depth = static_cast<int>(
-      std::clamp<long>(sc.timing.steps() + 1, sc.transport.qos.depth, kMostTruth));
+  o.qos[Topic::truth].depth =
+      static_cast<int>(std::clamp<long>(sc.timing.steps() + 1, sc.transport.qos.depth, kMostTruth));
   for (Topic t : bus::kTopics) {
     const auto it = sc.transport.qos.topics.find(std::string(bus::topic_key(t)));
     if (it == sc.transport.qos.topics.end()) continue;

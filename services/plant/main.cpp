@@ -159,24 +159,34 @@ class Plant final : public service::Daemon {
   // of the pose frames sent so far. A frame sent before the one before it
   // was acked would replace it (one outstanding per agent and type), and a
   // lost one would then never be resent: the sensor gateway would miss it.
+  // At the last step the sensor gateway may have had its last frames and
+  // gone, its final ack lost: the acks are waited for a bounded time
+  // (final_acks), and the step sends no pose frame (nobody takes them).
   bool await(bus::Step k) override {
-    return k == 0 || service::await_until(
-                         member_.self().id, k, scenario_.launch.wait_report,
-                         [&] { return arrivals_.all_at(k - 1) && link_.outstanding() == 0; },
-                         [&] { link_.pump(std::chrono::milliseconds(20)); },
-                         [&] {
-                           std::string m = arrivals_.missing(k - 1);
-                           if (link_.outstanding() > 0) {
-                             m += (m.empty() ? "" : "; ") + std::to_string(link_.outstanding()) +
-                                  " pose frame(s) unacknowledged by the sensor gateway";
-                           }
-                           return m;
-                         });
+    const bool last = k == scenario_.timing.steps();
+    const bool in =
+        k == 0 || service::await_until(
+                      member_.self().id, k, scenario_.launch.wait_report,
+                      [&] { return arrivals_.all_at(k - 1) && (last || link_.outstanding() == 0); },
+                      [&] { link_.pump(std::chrono::milliseconds(20)); },
+                      [&] {
+                        std::string m = arrivals_.missing(k - 1);
+                        if (link_.outstanding() > 0) {
+                          m += (m.empty() ? "" : "; ") + std::to_string(link_.outstanding()) +
+                               " pose frame(s) unacknowledged by the sensor gateway";
+                        }
+                        return m;
+                      });
+    if (in && last) final_acks();
+    return in;
   }
   void take_input(service::StepClock::Clock::duration d) override { link_.pump(d); }
   void step(bus::Step k) override {
     if (k > 0) {
-      for (const auto& f : Model::advance(plant_, k - 1)) link_.send(f, sensor_);
+      const auto frames = Model::advance(plant_, k - 1);
+      if (k < scenario_.timing.steps()) {
+        for (const auto& f : frames) link_.send(f, sensor_);
+      }
       ++advanced_;
       missing_.note(plant_, k - 1);
     }
@@ -187,13 +197,32 @@ class Plant final : public service::Daemon {
   bus::Step done_after(bus::Step k) const override { return k - 1; }
   void before_stop(bool lockstep) override {
     truth_.flush();
-    service::settle_link(link_, lockstep);
+    if (!acks_abandoned_) service::settle_link(link_, lockstep);
   }
   void finish(const service::StepsRun& run, const service::StepClock& clock,
               const std::optional<std::string>& stats) override;
 
  private:
   static constexpr std::size_t kVerdicts = std::size(Model::kVerdicts);
+
+  // The acks of the last pose frames, waited for at most kFinalAckWait: a
+  // lost frame is resent within it (the sensor gateway still waits for it);
+  // after it, the sensor gateway had the frames, lost only its ack, and left.
+  void final_acks() {
+    constexpr auto kFinalAckWait = std::chrono::seconds(1);
+    const auto until = std::chrono::steady_clock::now() + kFinalAckWait;
+    while (link_.outstanding() > 0 && std::chrono::steady_clock::now() < until) {
+      link_.pump(std::chrono::milliseconds(5));
+    }
+    if (link_.outstanding() > 0) {
+      acks_abandoned_ = true;
+      spdlog::info(
+          "{}: step {}: {} last pose frame(s) unacknowledged after {} s; the sensor "
+          "gateway had its last step and is gone",
+          member_.self().id, scenario_.timing.steps(), link_.outstanding(),
+          std::chrono::duration<double>(kFinalAckWait).count());
+    }
+  }
 
   static devices::FrameLinkOptions link_options(const config::Scenario& scenario) {
     devices::FrameLinkOptions o;
@@ -231,6 +260,7 @@ class Plant final : public service::Daemon {
   devices::Ipv4Endpoint sensor_;
   MissingSteps missing_;
   long advanced_ = 0;
+  bool acks_abandoned_ = false;  // final_acks gave up: the sensor gateway is gone
 };
 
 template <typename Model>

@@ -81,7 +81,7 @@ struct ImpairedVerdict {
 struct ImpairedReport {
   std::vector<ImpairedVerdict> verdicts;  // e = 0 .. the largest extra delay
   bool lossy = false;                     // some link loses samples
-  bool predicted_tail_delayed = false;    // command_tail: predicted with late commands: not modelled
+  bool predicted_tail_delayed = false;  // command_tail: predicted with late commands: not modelled
 };
 
 int clamp_extra(int e, const runtime::LinkImpairment& link) {
@@ -111,7 +111,8 @@ ImpairedReport impaired_report(const std::vector<runtime::AgentPlan>& plans) {
       la.s += pose;
       la.spec.shape.s += pose;
       la.a += clamp_extra(e, p.command_link);
-      for (std::size_t m = 0; m < p.neighbors.size(); ++m) la.c[m] += clamp_extra(e, p.neighbors[m].link);
+      for (std::size_t m = 0; m < p.neighbors.size(); ++m)
+        la.c[m] += clamp_extra(e, p.neighbors[m].link);
     }
     r.verdicts.push_back({e, control::closed_loop_spectrum(loop)});
   }
@@ -142,12 +143,13 @@ void write_impaired_text(std::ostream& out, const ImpairedReport& r) {
   }
   char line[256];
   for (const auto& v : r.verdicts) {
-    std::snprintf(line, sizeof line,
-                  "  constant extra delay %d step(s): spectral radius x %.6f, y %.6f, phi %.6f: %s\n",
-                  v.extra, std::max(v.spectrum.inside_band[0], v.spectrum.outside_band[0]),
-                  std::max(v.spectrum.inside_band[1], v.spectrum.outside_band[1]),
-                  std::max(v.spectrum.inside_band[2], v.spectrum.outside_band[2]),
-                  v.spectrum.stable() ? "stable" : "UNSTABLE");
+    std::snprintf(
+        line, sizeof line,
+        "  constant extra delay %d step(s): spectral radius x %.6f, y %.6f, phi %.6f: %s\n",
+        v.extra, std::max(v.spectrum.inside_band[0], v.spectrum.outside_band[0]),
+        std::max(v.spectrum.inside_band[1], v.spectrum.outside_band[1]),
+        std::max(v.spectrum.inside_band[2], v.spectrum.outside_band[2]),
+        v.spectrum.stable() ? "stable" : "UNSTABLE");
     out << line;
   }
   out << "  each verdict holds for that delay held constant on every impaired link; switching "

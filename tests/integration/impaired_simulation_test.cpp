@@ -10,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "smcpc/config/load.hpp"
 #include "smcpc/runtime/lockstep_simulation.hpp"
@@ -54,13 +56,13 @@ const std::string kLossy =
 
 TEST(ImpairedSimulation, AnEmptyListIsThePerfectNetwork) {
   const auto perfect = simulate(experiment("", {"timing.duration=60"}));
-  EXPECT_TRUE(same(simulate(experiment("network: {seed: 9, impairments: []}\n",
-                                       {"timing.duration=60"})),
-                   perfect));
+  EXPECT_TRUE(
+      same(simulate(experiment("network: {seed: 9, impairments: []}\n", {"timing.duration=60"})),
+           perfect));
   // An entry that does nothing is no entry.
-  EXPECT_TRUE(same(simulate(experiment("network: {impairments: [{loss: 0}]}\n",
-                                       {"timing.duration=60"})),
-                   perfect));
+  EXPECT_TRUE(
+      same(simulate(experiment("network: {impairments: [{loss: 0}]}\n", {"timing.duration=60"})),
+           perfect));
 }
 
 TEST(ImpairedSimulation, TheSeedDecides) {
@@ -76,7 +78,8 @@ TEST(ImpairedSimulation, TheSeedDecides) {
 TEST(ImpairedSimulation, LosingEveryPredictionIsCooperationOff) {
   const auto lost = simulate(experiment("network: {impairments: [{flow: prediction, loss: 1}]}\n",
                                         {"timing.duration=120"}));
-  const auto off = simulate(experiment("", {"timing.duration=120", "controller.cooperation=false"}));
+  const auto off =
+      simulate(experiment("", {"timing.duration=120", "controller.cooperation=false"}));
   const auto on = simulate(experiment("", {"timing.duration=120"}));
   EXPECT_TRUE(same(lost, off));
   EXPECT_FALSE(same(lost, on));
@@ -112,9 +115,35 @@ TEST(ImpairedSimulation, LateCommandsNeedTheHeldTail) {
     EXPECT_GT(predicted.agents[0].axes[static_cast<size_t>(axis)].steady_state, 0.5) << axis;
   }
   // On a perfect network the tail is never applied: the same run either way.
-  EXPECT_TRUE(same(simulate(experiment("", {"timing.duration=60"})),
-                   simulate(experiment("", {"timing.duration=60",
-                                            "controller.command_tail=predicted"}))));
+  EXPECT_TRUE(
+      same(simulate(experiment("", {"timing.duration=60"})),
+           simulate(experiment("", {"timing.duration=60", "controller.command_tail=predicted"}))));
+}
+
+// explain models a pose held e steps late on every link as a sensor delay of
+// s + e compensated (docs/network.md#explain): the observer's re-run from the
+// late pose is that controller. Checked on the closed loop: the two runs
+// agree to rounding.
+TEST(ImpairedSimulation, AConstantPoseDelayIsALongerSensorDelay) {
+  const auto late = simulate(experiment(
+      "network: {impairments: [{flow: pose, extra_delay: [1, 1]}]}\n", {"timing.duration=120"}));
+  std::vector<std::string> longer{"timing.duration=120"};
+  const auto base = experiment("", {"timing.duration=120"});
+  for (std::size_t i = 0; i < base.agents.size(); ++i) {
+    longer.push_back("agents." + base.agents[i].name +
+                     ".sensor_delay=" + std::to_string(base.agents[i].sensor_delay + 1));
+  }
+  const auto delayed = simulate(experiment("", longer));
+  ASSERT_EQ(late.rows.size(), delayed.rows.size());
+  double worst = 0.0;
+  for (std::size_t r = 0; r < late.rows.size(); ++r) {
+    for (std::size_t c = 0; c < 6; ++c) {
+      worst = std::max(worst, std::abs(late.rows[r].state[c] - delayed.rows[r].state[c]));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  // And it is not the perfect network's run.
+  EXPECT_FALSE(same(late, simulate(base)));
 }
 
 }  // namespace

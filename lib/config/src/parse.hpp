@@ -61,7 +61,7 @@ struct ParsedScenario {
   std::vector<AgentMarks> agents;
   std::vector<CloudMarks> clouds;
   std::vector<LinkMarks> links;
-  DevicesMarks devices;  ///< actuator_gateways parallel to scenario.devices'
+  DevicesMarks devices;                      ///< actuator_gateways parallel to scenario.devices'
   std::vector<ImpairmentMarks> impairments;  ///< parallel to scenario.network.impairments
 };
 

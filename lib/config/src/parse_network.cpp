@@ -58,9 +58,10 @@ void check_burst(Reader& r, const MapView& m, const ImpairmentConfig& e) {
   const double most = e.burst / (e.burst + 1.0);
   if (e.loss > most) {
     r.fail(*c, "a mean run of " + format_number(e.burst) + " lost samples cannot give loss " +
-                   format_number(e.loss) + ": the good runs between would be shorter than one "
-                   "sample (loss <= burst / (burst + 1) = " + format_number(most) +
-                   "; burst: 1 makes the losses independent)");
+                   format_number(e.loss) +
+                   ": the good runs between would be shorter than one "
+                   "sample (loss <= burst / (burst + 1) = " +
+                   format_number(most) + "; burst: 1 makes the losses independent)");
   }
 }
 
@@ -75,9 +76,10 @@ void read_impairment(Reader& r, const Cursor& element, const MapView& m, ParsedS
   }
   if (const Cursor* c = m.get(schema_at("network.impairments[].to"))) {
     if (e.flow != Flow::prediction) {
-      r.fail(*c, "'to' names the receivers of a prediction, and this entry's flow is not "
-                 "prediction (pose and command samples have one receiver: the agent's own "
-                 "controller or actuator; select them with 'from')");
+      r.fail(*c,
+             "'to' names the receivers of a prediction, and this entry's flow is not "
+             "prediction (pose and command samples have one receiver: the agent's own "
+             "controller or actuator; select them with 'from')");
     } else {
       marks.to = read_names(r, *c, "a list of agent names");
       for (const NameRef& n : marks.to) e.to.push_back(n.name);

@@ -3,11 +3,7 @@
 namespace smcpc::control {
 
 ObserverHistory::ObserverHistory(const AbsModel& model, const Matrix63& L, std::size_t capacity)
-    : A_minus_LC_(model.A - L * model.C),
-      L_(L),
-      B_(model.B),
-      C_(model.C),
-      records_(capacity) {}
+    : A_minus_LC_(model.A - L * model.C), L_(L), B_(model.B), C_(model.C), records_(capacity) {}
 
 void ObserverHistory::reset(const Vector6& x0) {
   x_ = x0;

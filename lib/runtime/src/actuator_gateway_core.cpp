@@ -73,7 +73,7 @@ struct ActuatorGatewayCore::Board {
   struct Slot {
     bool used = false;
     Step step = 0;
-    Step release = 0;  // >= step: network.impairments' extra delay
+    Step release = 0;            // >= step: network.impairments' extra delay
     std::vector<double> inputs;  // grows to the longest sequence seen, then reused
   };
 

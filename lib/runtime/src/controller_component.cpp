@@ -89,9 +89,10 @@ bool ControllerComponent::take_poses(Step k) {
     } else if (core_.revise_measurement(p.step + plan_.s, y)) {
       ++measurements_revised_;  // late: the observer re-runs from its step
     } else if (++measurements_ignored_ == 1 || measurements_ignored_ % 100 == 0) {
-      spdlog::warn("agent={} step={} pose of step {} came too late for the observer's memory ({} "
-                   "so far)",
-                   plan_.name, k, p.step, measurements_ignored_);
+      spdlog::warn(
+          "agent={} step={} pose of step {} came too late for the observer's memory ({} "
+          "so far)",
+          plan_.name, k, p.step, measurements_ignored_);
     }
     before_ = measured_;
     before_step_ = measured_step_;
@@ -109,9 +110,10 @@ bool ControllerComponent::warm_start(Step k) {
   x.head<3>() = measured_;
   x.tail<3>() = (measured_ - before_) / plan_.controller.model.T;
   core_.set_state(x, control::VectorX::Zero(core_.past_inputs().size()));
-  spdlog::info("agent={} step={} started mid-run after {} steps: observer from the poses of steps "
-               "{} and {}",
-               plan_.name, k, warm_up_steps_, due - 1, due);
+  spdlog::info(
+      "agent={} step={} started mid-run after {} steps: observer from the poses of steps "
+      "{} and {}",
+      plan_.name, k, warm_up_steps_, due - 1, due);
   return true;
 }
 
@@ -125,9 +127,9 @@ void ControllerComponent::update_neighbor(Step k, std::size_t n) {
   bool silent = false;
   if (due >= 0) {
     const auto& held = latest_[n];
-    const bool covers = held && held->first_step <= core_.first_row_needed(k) &&
-                        held->first_step + static_cast<Step>(held->rows.size() / 3) - 1 >=
-                            core_.last_row_needed(k);
+    const bool covers =
+        held && held->first_step <= core_.first_row_needed(k) &&
+        held->first_step + static_cast<Step>(held->rows.size() / 3) - 1 >= core_.last_row_needed(k);
     silent = !covers || due - held->step > plan_.neighbor_timeout;
   }
   if (silent != silent_[n]) {
@@ -203,7 +205,8 @@ control::StepStatus ControllerComponent::step(Step k) {
   if (plan_.hold_command_tail) {
     // What an actuator applies while newer commands are late or lost: the
     // first element again (see the header).
-    for (std::size_t i = 3; i < command_.inputs.size(); ++i) command_.inputs[i] = command_.inputs[i % 3];
+    for (std::size_t i = 3; i < command_.inputs.size(); ++i)
+      command_.inputs[i] = command_.inputs[i % 3];
   }
   bus_.publish(command_);
 

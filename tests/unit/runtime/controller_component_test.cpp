@@ -159,7 +159,7 @@ TEST(ControllerComponent, LostSamplesAreCounted) {
   EXPECT_EQ(all[0]->poses_lost(), 20);
   EXPECT_EQ(all[0]->predictions_lost(), 20);  // abs2's, to abs1
   EXPECT_EQ(all[1]->poses_lost(), 0);
-  EXPECT_EQ(all[2]->predictions_lost(), 0);  // abs3 hears abs2
+  EXPECT_EQ(all[2]->predictions_lost(), 0);   // abs3 hears abs2
   EXPECT_EQ(all[0]->neighbor_dropouts(), 1);  // abs2 never usable
   EXPECT_FALSE(all[0]->pose_due(19).has_value());
   EXPECT_EQ(all[1]->pose_due(20), 20 - plans[1].s);

@@ -87,8 +87,8 @@ TEST(Impairment, IndependentLossHasItsRate) {
 
 TEST(Impairment, BurstsHaveTheirMeanLengthAndTheSameRate) {
   for (const double burst : {2.0, 4.0}) {
-    const auto s = scenario_with("network: {impairments: [{loss: 0.2, burst: " +
-                                 std::to_string(burst) + "}]}\n");
+    const auto s = scenario_with(
+        "network: {impairments: [{loss: 0.2, burst: " + std::to_string(burst) + "}]}\n");
     LinkImpairment link(s, Flow::pose, 1, 1);
     const LossStats st = measure(link, 200000);
     EXPECT_NEAR(st.rate, 0.2, 0.015) << burst;
@@ -153,9 +153,9 @@ TEST(Impairment, AnyFlowDecidesEachFlowOnItsOwn) {
 
 TEST(Impairment, SeedsChangeTheDecisions) {
   auto pattern = [](const std::string& seed) {
-    LinkImpairment link(
-        scenario_with("network: {seed: " + seed + ", impairments: [{loss: 0.3, extra_delay: [0, 2]}]}\n"),
-        Flow::pose, 0, 0);
+    LinkImpairment link(scenario_with("network: {seed: " + seed +
+                                      ", impairments: [{loss: 0.3, extra_delay: [0, 2]}]}\n"),
+                        Flow::pose, 0, 0);
     std::vector<int> out;
     for (Step j = 0; j < 100; ++j) {
       const Delivery d = link.at(j);
@@ -193,7 +193,8 @@ TEST(Impairment, NewestUsableIsTheBruteForceAnswer) {
   }
   EXPECT_GT(found, 100);
   // Going back in k starts over and still answers right.
-  EXPECT_EQ(fast.newest_usable(10, delay, -1), LinkImpairment(s, Flow::prediction, 0, 1).newest_usable(10, delay, -1));
+  EXPECT_EQ(fast.newest_usable(10, delay, -1),
+            LinkImpairment(s, Flow::prediction, 0, 1).newest_usable(10, delay, -1));
 }
 
 TEST(Impairment, EverythingLostNeverBecomesUsable) {
@@ -211,9 +212,9 @@ TEST(CommandHoldRelease, ANewerCommandOvertakingAnOlderOneWins) {
   };
   EXPECT_EQ(hold.push(command(5, 1.0), 9), CommandArrival::queued);  // late by 4
   EXPECT_EQ(hold.push(command(6, 2.0), 6), CommandArrival::queued);  // on time
-  EXPECT_EQ(hold.input(5)[0], 0.0);  // nothing released yet
-  EXPECT_EQ(hold.input(6)[0], 2.0);  // 6 is held
-  EXPECT_EQ(hold.input(7)[0], 3.0);  // its element 1
+  EXPECT_EQ(hold.input(5)[0], 0.0);                                  // nothing released yet
+  EXPECT_EQ(hold.input(6)[0], 2.0);                                  // 6 is held
+  EXPECT_EQ(hold.input(7)[0], 3.0);                                  // its element 1
   EXPECT_EQ(hold.input(9)[0], 3.0);  // 5 released now: older, dropped
   EXPECT_EQ(hold.held_step(), 6);
   EXPECT_EQ(hold.pending(), 0U);

@@ -142,7 +142,7 @@ class AgentController {
 
   // State, for the stability analysis and for tests.
   const Vector6& observer_state() const { return observer_.state(); }  ///< x-hat(k-s|k-s-1)
-  const VectorX& past_inputs() const { return u_past_; }    ///< U(k-s), newest first
+  const VectorX& past_inputs() const { return u_past_; }               ///< U(k-s), newest first
   void set_state(const Vector6& x_hat, const VectorX& u_past);
   void set_sat_mode(SatMode mode) { sat_mode_ = mode; }
 

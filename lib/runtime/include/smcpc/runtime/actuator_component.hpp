@@ -7,8 +7,8 @@
 // well.
 
 #include "smcpc/runtime/command_hold.hpp"
-#include "smcpc/runtime/impairment.hpp"
 #include "smcpc/runtime/contract.hpp"
+#include "smcpc/runtime/impairment.hpp"
 
 namespace smcpc::runtime {
 

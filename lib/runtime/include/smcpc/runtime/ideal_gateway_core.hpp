@@ -55,7 +55,7 @@ class IdealActuatorGatewayCore {
   /// A command from the bus. std::nullopt (not counted) for an agent not
   /// driven here. Allocates (the command is kept); never throws otherwise.
   std::optional<CommandArrival> on_command(const CommandSample& command,
-                                          std::optional<Step> release = std::nullopt);
+                                           std::optional<Step> release = std::nullopt);
 
   /// The wrench frame of every agent for step k; steps increase. Valid until
   /// the next call, one per agent in construction order.

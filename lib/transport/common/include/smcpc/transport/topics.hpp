@@ -27,9 +27,9 @@ std::string_view topic_name(Topic t);
 struct TopicQos {
   bool reliable = true;
   bool transient_local = false;  ///< false: volatile
-  int depth = 16;             ///< keep-last history depth [samples], >= 1
-  double deadline_s = 0.0;    ///< 0: none; else the longest gap between samples of a key [s]
-  double liveliness_s = 0.0;  ///< 0: none; else the automatic liveliness lease [s]
+  int depth = 16;                ///< keep-last history depth [samples], >= 1
+  double deadline_s = 0.0;       ///< 0: none; else the longest gap between samples of a key [s]
+  double liveliness_s = 0.0;     ///< 0: none; else the automatic liveliness lease [s]
 };
 
 struct QosPolicy {
