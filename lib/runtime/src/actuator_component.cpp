@@ -2,18 +2,13 @@
 
 namespace smcpc::runtime {
 
-ActuatorComponent::ActuatorComponent(AgentId agent, Bus& bus, LinkImpairment link)
-    : agent_(agent), bus_(bus), link_(std::move(link)) {
+ActuatorComponent::ActuatorComponent(AgentId agent, Bus& bus, CommandLinks& links)
+    : agent_(agent), bus_(bus), links_(links) {
   bus_.subscribe(Handler<CommandSample>([this](const CommandSample& c) {
     // The sample's step already includes a_i: it is released when it
     // applies, or e steps later (network.impairments).
     if (c.agent != agent_) return;
-    const Delivery d = link_.at(c.step);
-    if (d.lost) {
-      ++lost_;
-      return;
-    }
-    hold_.push(c, c.step + d.extra);
+    if (const auto release = links_.release(c)) hold_.push(c, *release);
   }));
 }
 

@@ -11,6 +11,7 @@ LockstepSimulation::LockstepSimulation(const config::Scenario& scenario, Bus& bu
   // Subscription order (recorder, plant, controllers, actuators) is the one
   // the discrete model always had, so its runs stay the same bit for bit.
   const bool table = scenario.plant.model == config::PlantModel::table;
+  if (!table) command_links_ = CommandLinks(scenario);
   if (table) {
     devices_ = std::make_unique<InProcessDevices>(scenario, bus);
   } else {
@@ -20,7 +21,7 @@ LockstepSimulation::LockstepSimulation(const config::Scenario& scenario, Bus& bu
     controllers_.push_back(std::make_unique<ControllerComponent>(p, bus));
     if (!table) {
       actuators_.push_back(
-          std::make_unique<ActuatorComponent>(static_cast<AgentId>(p.index), bus, p.command_link));
+          std::make_unique<ActuatorComponent>(static_cast<AgentId>(p.index), bus, command_links_));
     }
   }
 }

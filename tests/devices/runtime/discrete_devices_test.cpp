@@ -226,7 +226,8 @@ TEST(IdealActuatorGatewayCore, FramesCarryWhatActuatorComponentPublishes) {
   // several lengths, on two agents (the gateway drives 2 and 0, in that order).
   transport::InProcessBus bus;
   Tap tap(bus);
-  ActuatorComponent component0(0, bus), component2(2, bus);
+  CommandLinks perfect;  // no network.impairments
+  ActuatorComponent component0(0, bus, perfect), component2(2, bus, perfect);
   IdealActuatorGatewayCore gateway({2, 0});
   std::array<OldActuator, 3> old;
   std::mt19937_64 rng(2024);

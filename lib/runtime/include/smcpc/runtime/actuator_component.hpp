@@ -7,29 +7,27 @@
 // well.
 
 #include "smcpc/runtime/command_hold.hpp"
+#include "smcpc/runtime/command_links.hpp"
 #include "smcpc/runtime/contract.hpp"
-#include "smcpc/runtime/impairment.hpp"
 
 namespace smcpc::runtime {
 
 class ActuatorComponent {
  public:
-  /// `link`: network.impairments on this agent's commands (default: none).
-  ActuatorComponent(AgentId agent, Bus& bus, LinkImpairment link = {});
+  /// `links`: network.impairments on the commands (they count what they
+  /// lose); it must outlive the component.
+  ActuatorComponent(AgentId agent, Bus& bus, CommandLinks& links);
   ActuatorComponent(const ActuatorComponent&) = delete;
   ActuatorComponent& operator=(const ActuatorComponent&) = delete;
 
   /// Publishes the actuation for step k.
   void step(Step k);
-  /// Commands the network lost.
-  long commands_lost() const { return lost_; }
 
  private:
   AgentId agent_;
   Bus& bus_;
   CommandHold hold_;
-  LinkImpairment link_;
-  long lost_ = 0;
+  CommandLinks& links_;
 };
 
 }  // namespace smcpc::runtime

@@ -69,7 +69,6 @@ class ControllerComponent {
   std::optional<Step> prediction_due(Step k, std::size_t n);
 
   AgentId agent() const { return static_cast<AgentId>(plan_.index); }
-  const AgentPlan& plan() const { return plan_; }
   /// Steps whose pose of k - s_i had not arrived (the observer predicted it).
   long measurements_missing() const { return measurements_missing_; }
   /// Late poses the observer took in (re-running from their step).

@@ -53,6 +53,7 @@ class LockstepSimulation {
   std::unique_ptr<DiscretePlant> plant_;       // model discrete
   std::unique_ptr<InProcessDevices> devices_;  // model table
   std::vector<std::unique_ptr<ControllerComponent>> controllers_;
+  CommandLinks command_links_;  // network.impairments on the commands (discrete)
   std::vector<std::unique_ptr<ActuatorComponent>> actuators_;
   std::vector<ControllerCounters> counters_;
 };
