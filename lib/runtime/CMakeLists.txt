@@ -20,6 +20,7 @@ add_library(smcpc_runtime STATIC
   src/lockstep_simulation.cpp
   src/metrics.cpp
   src/queued_bus.cpp
+  src/step_arrivals.cpp
   src/sensor_gateway_core.cpp
   src/table_plant_core.cpp
   src/topology.cpp

@@ -61,7 +61,7 @@ void step_hosted(Hosted& h, bus::Step k) {
 // What controller `h` will use at step k: its pose of step k - s_i and every
 // neighbour's prediction of step k - c_ij (nothing before step 0), or with
 // network.impairments the newest of each that is not lost and usable by k.
-// A writer's samples arrive in order, so the newest one brings the others.
+// A need is met once every sample up to the one due has come in.
 void needs_at(Hosted& h, bus::Step k) {
   h.needs.clear();
   const auto self = static_cast<bus::AgentId>(h.plan.index);

@@ -49,7 +49,7 @@ bool await_samples(RunMember& member, bus::Step k, std::span<const Need> needs,
                    const std::function<void()>& idle) {
   auto& bus = member.bus();
   const auto& scenario_agents = member.topology();
-  auto met = [&](const Need& n) { return bus.newest(n.kind, n.agent) >= n.step; };
+  auto met = [&](const Need& n) { return bus.complete_through(n.kind, n.agent) >= n.step; };
   auto ready = [&] {
     bus.drain();
     for (const auto& n : needs) {

@@ -14,7 +14,8 @@
 
 namespace smcpc::service {
 
-/// The sample of `kind` about `agent` stamped `step` (or a later one).
+/// The samples of `kind` about `agent` up to the one stamped `step`: all of
+/// them, from the stream's first (QueuedBus::complete_through()).
 struct Need {
   bus::Topic kind = bus::Topic::pose;
   bus::AgentId agent = 0;

@@ -1,12 +1,30 @@
 #include "smcpc/runtime/queued_bus.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
 namespace smcpc::runtime {
+namespace {
+
+void note_arrival(std::string_view topic, AgentId agent, Step step, StepArrivals& stream) {
+  const long gaps = stream.gaps_given_up();
+  const Step before = stream.complete_through();
+  stream.arrived(step);
+  if (stream.gaps_given_up() != gaps) {
+    spdlog::warn(
+        "{} of agent {}: a step after {} never came while {} later ones did; the stream is "
+        "taken as complete to step {}",
+        topic, agent, before, StepArrivals::kMaxAhead, stream.complete_through());
+  }
+}
+
+}  // namespace
 
 QueuedBus::QueuedBus(Bus& inner, std::size_t agents) : Implements(inner) {
-  for (auto& n : newest_) n.assign(agents, -1);
+  for (auto& n : arrivals_) n.assign(agents, StepArrivals{});
 }
 
 void QueuedBus::enqueue(Sample s) {
@@ -31,10 +49,9 @@ std::size_t QueuedBus::drain() {
         [this](const auto& sample) {
           using T = std::decay_t<decltype(sample)>;
           if constexpr (bus::AgentSample<T>) {
-            auto& newest = newest_[T::kTopic];
-            if (sample.agent < newest.size() && newest[sample.agent] < sample.step) {
-              newest[sample.agent] = sample.step;
-            }
+            auto& streams = arrivals_[T::kTopic];
+            if (sample.agent < streams.size())
+              note_arrival(T::kKey, sample.agent, sample.step, streams[sample.agent]);
           }
           for (const auto& h : std::get<Handlers<T>>(handlers_)) h(sample);
         },
@@ -57,8 +74,18 @@ void QueuedBus::wake() {
 }
 
 Step QueuedBus::newest(Topic topic, AgentId agent) const noexcept {
-  const auto& n = newest_[topic];
-  return agent < n.size() ? n[agent] : -1;
+  const auto& n = arrivals_[topic];
+  return agent < n.size() ? n[agent].newest() : -1;
+}
+
+Step QueuedBus::complete_through(Topic topic, AgentId agent) const noexcept {
+  const auto& n = arrivals_[topic];
+  return agent < n.size() ? n[agent].complete_through() : -1;
+}
+
+void QueuedBus::expect_from(Topic topic, AgentId agent, Step first) {
+  auto& n = arrivals_[topic];
+  if (agent < n.size()) n[agent] = StepArrivals(first);
 }
 
 }  // namespace smcpc::runtime

@@ -35,6 +35,25 @@ TEST(QueuedBus, HandlersRunOnTheDrainingThreadInArrivalOrder) {
   EXPECT_EQ(bus.newest(Topic::command, 1), -1);
 }
 
+TEST(QueuedBus, CompleteThroughWaitsForAResentSampleThatANewerOneOvertook) {
+  transport::InProcessBus inner;
+  QueuedBus bus(inner, 2);
+  bus.expect_from(Topic::command, 1, 2);  // agent 1's first command is stamped a_i = 2
+  bus.subscribe(Handler<PredictionSample>([](const PredictionSample&) {}));
+  bus.subscribe(Handler<CommandSample>([](const CommandSample&) {}));
+  for (Step k : {0, 2}) inner.publish(PredictionSample{0, k, k, {}});
+  for (Step k : {3, 2}) inner.publish(CommandSample{1, k, {}});
+  bus.drain();
+  EXPECT_EQ(bus.newest(Topic::prediction, 0), 2);
+  EXPECT_EQ(bus.complete_through(Topic::prediction, 0), 0);  // 1 is not in
+  EXPECT_EQ(bus.complete_through(Topic::command, 1), 3);
+  EXPECT_EQ(bus.complete_through(Topic::command, 0), -1);
+  EXPECT_EQ(bus.complete_through(Topic::prediction, 9), -1);  // beyond the scenario's agents
+  inner.publish(PredictionSample{0, 1, 1, {}});
+  bus.drain();
+  EXPECT_EQ(bus.complete_through(Topic::prediction, 0), 2);
+}
+
 TEST(QueuedBus, PublishGoesStraightToTheInnerBus) {
   transport::InProcessBus inner;
   QueuedBus bus(inner, 1);

@@ -5,10 +5,11 @@
 // handlers on the caller's thread, in arrival order. So the components need
 // no locks, and a handler never runs while a component steps.
 //
-// It also keeps, per sample type and agent, the newest step drained: in
-// lockstep a component waits until every sample it may release at step k is
-// there (see lockstep_wait.hpp). Samples of one publisher arrive in order
-// (reliable, ordered per publisher), so "newest >= k" means "k has arrived".
+// It also keeps, per sample type and agent, which steps were drained
+// (step_arrivals.hpp): in lockstep a component waits until every sample it
+// may release at step k is there (see lockstep_wait.hpp). Under loss a
+// later sample can come in before an earlier one that was resent, so the
+// wait asks for the step up to which a stream is complete, not its newest.
 
 #include <array>
 #include <chrono>
@@ -21,12 +22,14 @@
 #include <vector>
 
 #include "smcpc/runtime/contract.hpp"
+#include "smcpc/runtime/step_arrivals.hpp"
 
 namespace smcpc::runtime {
 
 class QueuedBus final : public bus::Implements<QueuedBus, ForwardingBus> {
  public:
-  /// `agents`: how many agents the scenario has (newest() tracks those).
+  /// `agents`: how many agents the scenario has (newest() and
+  /// complete_through() track those).
   /// Publishing goes straight to `inner` (ForwardingBus).
   QueuedBus(Bus& inner, std::size_t agents);
 
@@ -52,6 +55,12 @@ class QueuedBus final : public bus::Implements<QueuedBus, ForwardingBus> {
   /// The newest step drained of `topic` about `agent`; -1 before any (and
   /// for agents beyond the scenario's, or status samples).
   Step newest(Topic topic, AgentId agent) const noexcept;
+  /// Every step of `topic` about `agent` from the stream's first one (see
+  /// expect_from()) to this one has been drained; first - 1 before.
+  Step complete_through(Topic topic, AgentId agent) const noexcept;
+  /// The first step `agent`'s stream of `topic` will have (0 unless told:
+  /// commands start at a_i). Call before anything of it arrives.
+  void expect_from(Topic topic, AgentId agent, Step first);
 
  private:
   using Sample = bus::ForEachSample<std::variant>;
@@ -67,7 +76,7 @@ class QueuedBus final : public bus::Implements<QueuedBus, ForwardingBus> {
   std::chrono::steady_clock::time_point arrival_{};
   bool woken_ = false;
   bus::PerSampleTuple<Handlers> handlers_;
-  bus::PerTopic<std::vector<Step>> newest_;
+  bus::PerTopic<std::vector<StepArrivals>> arrivals_;
 };
 
 template <typename T>
