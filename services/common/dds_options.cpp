@@ -14,6 +14,7 @@ using transport::Topic;
 DdsOptions dds_options(const config::Scenario& sc) {
   DdsOptions o;
   o.domain_id = sc.transport.domain_id;
+  o.run = sc.transport.run_id;
   o.qos = QosPolicy::defaults(sc.transport.qos.depth);
   o.qos.heartbeat_s = sc.transport.qos.heartbeat;
   // Truth: nothing waits for the recorder, so the plant may be many steps

@@ -65,6 +65,7 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
   dds_ = transport::make_dds_bus(vendor, options);
   queued_ = std::make_unique<runtime::QueuedBus>(*dds_, scenario.agents.size());
   status_.process = self_->id;
+  status_.run = scenario.transport.run_id;
   queued_->subscribe(bus::Handler<bus::StatusSample>([this](const bus::StatusSample& s) {
     if (s.state != bus::StatusSample::State::starting) ready_.insert(s.process);
     if (s.epoch_s > 0.0) epoch_seen_ = s.epoch_s;

@@ -1,5 +1,8 @@
 #include "launch_plan.hpp"
 
+#include <cctype>
+#include <cstdio>
+
 namespace smcpc::launch {
 
 const char* program_of(runtime::ProcessKind kind) {
@@ -38,6 +41,29 @@ HostShare processes_on(const runtime::Topology& topology, const std::string& hos
     }
   }
   return share;
+}
+
+std::string run_id(const config::Scenario& scenario, bool several_hosts,
+                   std::string_view file_bytes, std::uint64_t nonce) {
+  if (!scenario.transport.run_id.empty()) return scenario.transport.run_id;
+  std::string id;
+  for (char c : scenario.name) {
+    if (id.size() == 40) break;
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_';
+    id.push_back(keep ? c : '-');
+  }
+  if (id.empty()) id = "run";
+  std::uint64_t tag = nonce;
+  if (several_hosts) {
+    tag = 14695981039346656037ULL;  // FNV-1a, 64 bits
+    for (char c : file_bytes) {
+      tag ^= static_cast<unsigned char>(c);
+      tag *= 1099511628211ULL;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(tag));
+  return id + "-" + hex;
 }
 
 ChildSpec child_spec(const config::Scenario& scenario, const runtime::ProcessPlan& p,

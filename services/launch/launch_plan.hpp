@@ -4,8 +4,10 @@
 // restart policy and stop order. Pure (no I/O), so that every command line
 // is unit-tested (tests/launch/launch_plan_test.cpp).
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "child_spec.hpp"
@@ -35,6 +37,15 @@ struct LaunchRequest {
   std::vector<std::string> overrides;  ///< --set key=value, passed on in order
   std::filesystem::path out;           ///< the run's output directory
 };
+
+/// The run's identity (transport.run_id) when the scenario gives none: the
+/// scenario's name (only letters, digits, '-' and '_' kept, at most 40)
+/// and, when every process runs on this host, `nonce` in hex (each launch
+/// its own); when launch.hosts places some elsewhere, a hash of the scenario
+/// file's bytes instead, so that the launchers of one run on several hosts
+/// agree without talking. The scenario's own id wins.
+std::string run_id(const config::Scenario& scenario, bool several_hosts,
+                   std::string_view file_bytes, std::uint64_t nonce);
 
 /// The child of one process: `<bin>/<program> --config FILE [--set ...]...`,
 /// then what its kind needs (--node CLOUD, --gateway NAME, --out DIR for the

@@ -10,8 +10,12 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <random>
 #include <set>
 #include <streambuf>
 
@@ -20,6 +24,7 @@
 #include "commands.hpp"
 #include "launch_plan.hpp"
 #include "load_scenario.hpp"
+#include "other_runs.hpp"
 #include "run_outputs.hpp"
 #include "shm_leftovers.hpp"
 #include "smcpc/runtime/topology.hpp"
@@ -172,6 +177,45 @@ std::string check_ending(const launch::Supervisor& supervisor,
   return failure;
 }
 
+// transport.run_id, or one made for this launch (launch_plan.hpp): when
+// processes run on other hosts too, from the scenario file's bytes, so that
+// every host's launcher agrees.
+std::string run_id_of(const config::Scenario& scenario, bool several_hosts) {
+  std::string bytes;
+  if (several_hosts) {
+    std::ifstream in(scenario.source, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::random_device random;
+  const std::uint64_t nonce = (static_cast<std::uint64_t>(random()) << 32U) ^ random();
+  return launch::run_id(scenario, several_hosts, bytes, nonce);
+}
+
+// Says which other runs are live on this DDS domain; this one goes on, apart
+// from them (its processes read only its own partitions).
+void name_other_runs(const config::Scenario& scenario, const std::string& vendor,
+                     const std::string& run, spdlog::logger& log) {
+  const auto how_long =
+      std::chrono::milliseconds(static_cast<long>(scenario.launch.look_for_runs * 1000.0));
+  LiveRuns others;
+  try {
+    others = find_other_runs(scenario, vendor, run, how_long);
+  } catch (const std::exception& e) {
+    log.warn("could not look for other runs on DDS domain {}: {}", scenario.transport.domain_id,
+             e.what());
+    return;
+  }
+  for (const auto& [id, processes] : others) {
+    std::string names;
+    for (const auto& p : processes) names += (names.empty() ? "" : ", ") + p;
+    log.warn(
+        "another run is live on DDS domain {}: run {} ({} process(es): {}); run {} stays apart "
+        "from it (each run reads only its own DDS partitions)",
+        scenario.transport.domain_id, id.empty() ? "(without a run id)" : id, processes.size(),
+        names, run);
+  }
+}
+
 }  // namespace
 
 int run_launch(Args args) {
@@ -192,9 +236,16 @@ int run_launch(Args args) {
               << host << "' (hosts:)\n";
     return service::kExitUsage;
   }
-  const launch::LaunchRequest request{own_directory(), scenario->source, args.overrides,
+  // The run's identity on the domain, passed to every child.
+  auto overrides = args.overrides;
+  const std::string run = run_id_of(*scenario, !share.elsewhere.empty());
+  if (scenario->transport.run_id.empty()) overrides.push_back("transport.run_id=" + run);
+  const launch::LaunchRequest request{own_directory(), scenario->source, overrides,
                                       args.out ? *args.out : "out/" + scenario->name};
   if (!prepare_out(request.out)) return service::kExitFailed;
+  if (scenario->launch.look_for_runs > 0.0) {
+    name_other_runs(*scenario, transport::resolve_vendor(share.here.front()->vendor), run, *log);
+  }
 
   const auto shm_before = launch::fastdds_shm_leftovers();
   ConsoleFilter filter;
@@ -204,8 +255,8 @@ int run_launch(Args args) {
   launch::StopGuard guard(supervisor);
   const double t0 = unix_now();
   for (const auto* p : share.here) supervisor.start(launch::child_spec(*scenario, *p, request));
-  log->info("started {} processes of '{}' at unix={:.6f} (host {}, logs in {})", share.here.size(),
-            scenario->name, t0, host, (request.out / "logs").string());
+  log->info("started {} processes of '{}' (run {}) at unix={:.6f} (host {}, logs in {})",
+            share.here.size(), scenario->name, run, t0, host, (request.out / "logs").string());
   for (const auto& e : share.elsewhere) log->info("not started here: {}", e);
 
   const auto grace =

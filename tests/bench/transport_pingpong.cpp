@@ -53,8 +53,8 @@ int pong(transport::DdsBus& bus, const Args& a) {
       if (received.fetch_add(1) == 0) first = Clock::now();
       if (received.load() == static_cast<long>(p.x)) {
         const double took = std::chrono::duration<double>(Clock::now() - first).count();
-        bus.publish(bus::StatusSample{"pong", received.load(), bus::StatusSample::State::running, 0,
-                                      0, 0, took, 0.0});
+        bus.publish(bus::StatusSample{
+            "pong", received.load(), bus::StatusSample::State::running, 0, 0, 0, took, 0.0, {}});
         received.store(0);
       }
     }
@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
     } else {
       rc = a.mode == "rtt" ? ping_rtt(*bus, a) : ping_throughput(*bus, a);
       for (int n = 0; n < 5; ++n) {
-        bus->publish(
-            bus::StatusSample{"ping-bye", 0, bus::StatusSample::State::stopping, 0, 0, 0, 0, 0.0});
+        bus->publish(bus::StatusSample{
+            "ping-bye", 0, bus::StatusSample::State::stopping, 0, 0, 0, 0, 0.0, {}});
         std::this_thread::sleep_for(20ms);
       }
     }

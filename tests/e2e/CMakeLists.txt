@@ -11,12 +11,8 @@ set(_e2e_cases
     lockstep-30 realtime sigint kill-gateway kill-recorder-fastdds
     kill-recorder-cyclonedds kill-sensor kill-cloud bad-config two-hosts
     impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
-    kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-realtime)
-# kernel-loss-mixed (Fast DDS and Cyclone DDS in one run under kernel loss)
-# is not in the suite: it failed 2 of its last 3 runs, with a prediction of a
-# Fast DDS writer that a Cyclone DDS reader did not have when a later one
-# had arrived (docs/network.md#kernel-level-faults). Run it by hand with
-# launch_test.py ... kernel-loss-mixed.
+    kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed kernel-loss-realtime
+    two-runs-fastdds two-runs-cyclonedds)
 foreach(case ${_e2e_cases})
   add_test(NAME e2e_${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.py

@@ -24,6 +24,9 @@ cases:
                           without valve frames meanwhile, the run completes
   bad-config              refused before any process starts, with simulate's
                           file:line:column message
+  two-runs-VENDOR         two launches on one DDS domain at once: each equal to
+                          simulate, the second names the first
+  kernel-loss-VENDOR      10 % of UDP dropped by nftables in a namespace
 """
 import json
 import math
@@ -365,6 +368,68 @@ def check_formation_settles(out, band):
             fail(f"formation {axis}: steady-state error {steady} m, above {band} m")
 
 
+def wait_for_line(path, text, seconds):
+    """True once the file at `path` holds `text`, polled for at most `seconds`."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            with open(path) as f:
+                if text in f.read():
+                    return True
+        except FileNotFoundError:
+            pass
+        time.sleep(0.1)
+    return False
+
+
+def two_runs(config, vendor):
+    """Two launches of one scenario on one DDS domain, the second started
+    while the first runs (with UDP ports of its own): the second names the
+    first's run and processes, and each run equals simulate byte for byte, as
+    if it had been alone."""
+    # 2000 steps (about 10 s): the first run still runs while the second
+    # listens, 3 s rather than launch.look_for_runs' 1 s, since discovery
+    # under the load of ctest -j2 can take seconds.
+    sets = common_sets(400) + vendor_sets(vendor)
+    other_ports = ["--set", f"devices.plant.port={PORT + 2}",
+                   "--set", f"devices.sensor_gateway.port={PORT + 3}",
+                   "--set", "launch.look_for_runs=3"]
+    first_out = os.path.join(WORK, CASE + "-first")
+    second_out = os.path.join(WORK, CASE + "-second")
+    first = subprocess.Popen([LAUNCH, "launch", config, "--out", first_out] + sets,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        if not wait_for_line(os.path.join(first_out, "logs", "plant.log"),
+                             "every peer matched and ready", 120):
+            fail("the first run did not start within 120 s")
+        second = launch(config, sets + other_ports, second_out)
+        first_text, _ = first.communicate(timeout=600)
+    finally:
+        if first.poll() is None:
+            first.kill()
+            first.wait()
+    print(first_text[-1500:])
+    if first.returncode != 0 or second.returncode != 0:
+        fail(f"exit codes {first.returncode} (first), {second.returncode} (second)")
+    first_run = re.search(r"\(run ([A-Za-z0-9_-]+)\)", first_text)
+    second_text = second.stdout + second.stderr
+    if not first_run:
+        fail("the first launcher did not name its run")
+    named = re.search(r"another run is live on DDS domain \d+: run (\S+) \((\d+) process", second_text)
+    print("second launcher:", named.group(0) if named else second_text[-1500:])
+    if not named or named.group(1) != first_run.group(1):
+        fail(f"the second launcher did not name the first run {first_run.group(1)}")
+    if int(named.group(2)) < 5:
+        fail(f"the second launcher saw only {named.group(2)} of the first run's processes")
+    sim = os.path.join(WORK, CASE + "-simulate")
+    simulate(config, sets, sim)
+    for out in (first_out, second_out):
+        for f in ("trajectory.csv", "summary.json"):
+            if not same_files(os.path.join(out, f), os.path.join(sim, f)):
+                fail(f"{f} of {os.path.basename(out)} differs from smcpc simulate's")
+    print(f"{CASE}: both runs equal simulate's")
+
+
 def kernel_loss(config, vendor):
     """10 % kernel loss of every UDP datagram (DDS and device frames alike),
     in a private network namespace with its own loopback. lockstep (vendor
@@ -425,6 +490,8 @@ def main():
         equal_to_simulate(paper, common_sets(120) + vendor_sets(vendor) + IMPAIRED, CASE)
     elif CASE == "impaired-table":
         equal_to_simulate(example, common_sets(40) + vendor_sets("cyclonedds") + IMPAIRED, CASE)
+    elif CASE.startswith("two-runs-"):
+        two_runs(paper, CASE.rsplit("-", 1)[1])
     elif CASE.startswith("kernel-loss-"):
         kernel_loss(paper, CASE.rsplit("-", 1)[1])
     elif CASE == "two-hosts":

@@ -107,5 +107,27 @@ TEST(LaunchPlan, AHostTakesOnlyWhatHostsPlacesOnIt) {
   EXPECT_TRUE(processes_on(topology, "nowhere").here.empty());
 }
 
+TEST(LaunchPlan, RunIdIsFreshPerLaunchOnOneHostAndSharedAcrossHosts) {
+  const auto s = paper({"name=paper exp.v2"});
+  // One host: the nonce makes each launch its own run.
+  const auto a = run_id(s, false, "file", 1);
+  const auto b = run_id(s, false, "file", 2);
+  EXPECT_EQ(a, "paper-exp-v2-0000000000000001");  // only name characters kept
+  EXPECT_NE(a, b);
+  // Several hosts: the file's bytes decide, whatever the nonce, so the
+  // launchers of one run agree; another file is another run.
+  const auto h1 = run_id(s, true, "bytes of the file", 1);
+  EXPECT_EQ(h1, run_id(s, true, "bytes of the file", 99));
+  EXPECT_NE(h1, run_id(s, true, "bytes of the file!", 1));
+  EXPECT_EQ(h1.rfind("paper-exp-v2-", 0), 0u);
+  // A run id in the scenario (or --set) wins.
+  EXPECT_EQ(run_id(paper({"transport.run_id=mine"}), true, "x", 1), "mine");
+  // Every id is a valid transport.run_id: the children get it through --set.
+  const auto long_name = paper({"name=" + std::string(100, 'n')});
+  const auto id = run_id(long_name, false, "", ~0ULL);
+  EXPECT_LE(id.size(), config::kMaxRunIdLength);
+  EXPECT_EQ(paper({"transport.run_id=" + id}).transport.run_id, id);
+}
+
 }  // namespace
 }  // namespace smcpc::launch

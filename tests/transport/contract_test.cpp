@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "dds_options.hpp"
@@ -148,7 +149,8 @@ TEST_P(BusContract, EveryTopicTypeRoundTripsWithExactValues) {
   const bus::ActuationSample act{1, 44, 0.25, -0.125, 0.075};
   const bus::TruthSample truth{0, 45, {1, 2, 3, 4, 5, 6}, {0.1, 0.2, 0.3}};
   const bus::StatusSample status{
-      "cloud-node/cloud-a", 46, bus::StatusSample::State::running, 1, 2, 3, 1.5e-4};
+      "cloud-node/cloud-a", 46, bus::StatusSample::State::running, 1, 2, 3, 1.5e-4, 1.7e9,
+      std::string(64, 'r')};  // the longest run id
   pair.writer->publish(pose);
   pair.writer->publish(pred);
   pair.writer->publish(cmd);
@@ -193,6 +195,8 @@ TEST_P(BusContract, EveryTopicTypeRoundTripsWithExactValues) {
   EXPECT_EQ(s.late_samples, 2u);
   EXPECT_EQ(s.dropped_samples, 3u);
   EXPECT_EQ(s.latency_s, status.latency_s);
+  EXPECT_EQ(s.epoch_s, status.epoch_s);
+  EXPECT_EQ(s.run, status.run);
 }
 
 TEST_P(BusContract, HundredAgentsShareOneKeyedTopic) {
@@ -458,6 +462,61 @@ TEST_P(DdsContract, RoutedSamplesReachOnlyReadersOfTheirPartition) {
     EXPECT_EQ(b[i].agent, 1u + i % 2);  // in write order, agent 1 then 2 each step
     EXPECT_EQ(b[i].step, static_cast<Step>(i / 2));
   }
+}
+
+// DdsOptions::run: buses of one run hear each other and nothing of another
+// run on the same domain, on routed and unrouted topics; a watcher hears
+// every run's status and sends nothing any run reads.
+TEST_P(DdsContract, TwoRunsOnOneDomainNeverMix) {
+  const std::vector<std::string> of_agent{"smcpc/cloud/a"};
+  auto in_run = [&](const std::string& run, bool watch = false) {
+    auto o = options(10);
+    o.run = run;
+    o.watch_every_run = watch;
+    if (!watch) o.routes[static_cast<std::size_t>(Topic::pose)] = {of_agent, of_agent, of_agent};
+    return make_bus(GetParam(), o);
+  };
+  auto a1 = in_run("run-a");
+  auto a2 = in_run("run-a");
+  auto b = in_run("run-b");
+  auto watcher = in_run("", true);
+  Inbox<bus::PoseSample> poses_a, poses_b;
+  Inbox<bus::CommandSample> commands_a, commands_b;
+  Inbox<bus::StatusSample> seen;
+  a2->subscribe(bus::Handler<bus::PoseSample>([&](const auto& s) { poses_a.push(s); }));
+  a2->subscribe(bus::Handler<bus::CommandSample>([&](const auto& s) { commands_a.push(s); }));
+  b->subscribe(bus::Handler<bus::PoseSample>([&](const auto& s) { poses_b.push(s); }));
+  b->subscribe(bus::Handler<bus::CommandSample>([&](const auto& s) { commands_b.push(s); }));
+  watcher->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { seen.push(s); }));
+  auto* w = dynamic_cast<DdsBus*>(a1.get());
+  ASSERT_TRUE(w->wait_for_readers(Topic::pose, 1, kMatchTimeout));
+  ASSERT_TRUE(w->wait_for_readers(Topic::command, 1, kMatchTimeout));
+  ASSERT_TRUE(w->wait_for_readers(Topic::status, 1, kMatchTimeout));  // the watcher
+  ASSERT_TRUE(dynamic_cast<DdsBus*>(a2.get())->wait_for_writers(Topic::command, 2, kMatchTimeout));
+  ASSERT_TRUE(dynamic_cast<DdsBus*>(b.get())->wait_for_writers(Topic::command, 1, kMatchTimeout));
+  for (Step k = 0; k < 3; ++k) {
+    a1->publish(bus::PoseSample{0, k, 1.0, 0.0, 0.0});
+    a1->publish(bus::CommandSample{0, k, {1.0, 2.0, 3.0}});
+    b->publish(bus::PoseSample{0, 100 + k, 2.0, 0.0, 0.0});
+  }
+  a1->publish(
+      bus::StatusSample{"plant", 3, bus::StatusSample::State::running, 0, 0, 0, 0.0, 0.0, "run-a"});
+  b->publish(
+      bus::StatusSample{"plant", 5, bus::StatusSample::State::running, 0, 0, 0, 0.0, 0.0, "run-b"});
+  ASSERT_TRUE(poses_a.wait_for(3));
+  ASSERT_TRUE(commands_a.wait_for(3));
+  ASSERT_TRUE(seen.wait_for(2));
+  std::this_thread::sleep_for(300ms);  // room for anything that should not come
+  for (const auto& p : poses_a.items()) EXPECT_EQ(p.x, 1.0);  // none of run b's
+  EXPECT_EQ(poses_a.size(), 3u);
+  for (const auto& p : poses_b.items()) EXPECT_EQ(p.x, 2.0);  // its own only
+  EXPECT_EQ(commands_b.size(), 0u);
+  std::set<std::string> runs;
+  for (const auto& s : seen.items()) runs.insert(s.run);
+  EXPECT_EQ(runs, (std::set<std::string>{"run-a", "run-b"}));
+  // The watcher's writers are in no run's partition.
+  EXPECT_EQ(dynamic_cast<DdsBus*>(watcher.get())->matched_readers(Topic::command), 0);
+  EXPECT_EQ(w->matched_readers(Topic::command), 1);  // a2 only
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, DdsContract, ::testing::ValuesIn(dds_vendors()),

@@ -66,7 +66,9 @@ bus::StatusSample status(int i) {
           static_cast<std::uint64_t>(i),
           static_cast<std::uint64_t>(2 * i),
           0,
-          i * 1e-6};
+          i * 1e-6,
+          0.0,
+          {}};
 }
 
 bool same(const bus::PoseSample& a, const bus::PoseSample& b) {
@@ -241,8 +243,8 @@ int run_sub(transport::DdsBus& bus, const Args& a) {
   const bool heard = wait_until(
       [&] {
         if (poses.count() > 0 || g_stop.load()) return true;
-        bus.publish(bus::StatusSample{"probe-sub-ready", 0, bus::StatusSample::State::running, 0, 0,
-                                      0, 0.0, 0.0});
+        bus.publish(bus::StatusSample{
+            "probe-sub-ready", 0, bus::StatusSample::State::running, 0, 0, 0, 0.0, 0.0, {}});
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         return false;
       },
@@ -273,8 +275,15 @@ int run_sub(transport::DdsBus& bus, const Args& a) {
   // Acknowledge until the publisher has surely seen it (reliable, but the
   // publisher's reader may still be matching): a few times over 0.5 s.
   for (int n = 0; n < 10 && !g_stop.load(); ++n) {
-    bus.publish(bus::StatusSample{"probe-sub-done", a.count, bus::StatusSample::State::stopping, 0,
-                                  0, bus.drops().total(), 0.0, 0.0});
+    bus.publish(bus::StatusSample{"probe-sub-done",
+                                  a.count,
+                                  bus::StatusSample::State::stopping,
+                                  0,
+                                  0,
+                                  bus.drops().total(),
+                                  0.0,
+                                  0.0,
+                                  {}});
     std::this_thread::sleep_for(50ms);
   }
   std::printf(

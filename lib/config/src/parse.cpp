@@ -115,6 +115,16 @@ class Parser {
     }
     r_.read(*m, schema_at("transport.vendor"), transport.vendor);
     r_.read(*m, schema_at("transport.domain_id"), transport.domain_id);
+    if (const Cursor* c = m->get(schema_at("transport.run_id"))) {
+      if (auto id = r_.name(*c)) {
+        if (id->size() > config::kMaxRunIdLength) {
+          r_.fail(*c, "expected a run id of at most " + std::to_string(config::kMaxRunIdLength) +
+                          " characters, got " + std::to_string(id->size()));
+        } else {
+          transport.run_id = std::move(*id);
+        }
+      }
+    }
     if (const Cursor* c = m->get(schema_at("transport.qos"))) {
       read_qos(*c, transport.qos);
     }

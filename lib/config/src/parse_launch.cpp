@@ -98,6 +98,7 @@ void read_launch_sections(Reader& r, const Cursor* hosts, const Cursor* launch,
   r.read(*m, schema_at("launch.grace_period"), l.grace_period);
   r.read(*m, schema_at("launch.start_timeout"), l.start_timeout);
   r.read(*m, schema_at("launch.wait_report"), l.wait_report);
+  r.read(*m, schema_at("launch.look_for_runs"), l.look_for_runs);
 }
 
 }  // namespace smcpc::config::detail

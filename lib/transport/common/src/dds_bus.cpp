@@ -16,6 +16,9 @@ DdsBus::DdsBus(std::string vendor, DdsOptions options)
     if (t == Topic::status) {
       throw std::invalid_argument("transport: the status topic cannot be routed");
     }
+    if (options_.watch_every_run) {
+      throw std::invalid_argument("transport: a bus that watches every run has no routes");
+    }
     auto& slots = writer_of_agent_[static_cast<std::size_t>(t)];
     for (const auto& partition : r.partition_of_agent) {
       const auto it = std::find(r.writes.begin(), r.writes.end(), partition);
@@ -24,10 +27,44 @@ DdsBus::DdsBus(std::string vendor, DdsOptions options)
   }
 }
 
+std::string run_partition(const std::string& run, const std::string& partition) {
+  if (run.empty()) return partition;
+  const std::string base = "smcpc/run/" + run;
+  return partition.empty() ? base : base + "/" + partition;
+}
+
+namespace {
+
+// A watcher's writers: a partition no run's reader reads.
+constexpr const char* kWatcherPartition = "smcpc/watcher";
+// A watcher's readers: every run's partitions (a DDS partition wildcard).
+constexpr const char* kEveryRun = "smcpc/run/*";
+
+std::vector<std::string> in_run(const DdsOptions& o, std::vector<std::string> partitions,
+                                const char* watching) {
+  for (auto& p : partitions) p = o.watch_every_run ? watching : run_partition(o.run, p);
+  std::sort(partitions.begin(), partitions.end());
+  partitions.erase(std::unique(partitions.begin(), partitions.end()), partitions.end());
+  return partitions;
+}
+
+}  // namespace
+
 std::vector<std::string> DdsBus::writer_partitions(Topic topic) const {
   const auto& r = options_.routes[static_cast<std::size_t>(topic)];
-  if (r.routed()) return r.writes;
-  return {std::string()};
+  if (r.routed()) {
+    // In writer order: writer_of_agent_ holds indices into it.
+    std::vector<std::string> out;
+    for (const auto& p : r.writes) out.push_back(run_partition(options_.run, p));
+    return out;
+  }
+  return in_run(options_, {std::string()}, kWatcherPartition);
+}
+
+std::vector<std::string> DdsBus::reader_partitions(Topic topic) const {
+  const auto& r = options_.routes[static_cast<std::size_t>(topic)];
+  return in_run(options_, r.routed() ? r.reads : std::vector<std::string>{std::string()},
+                kEveryRun);
 }
 
 void DdsBus::note_unrouted(Topic topic, std::uint32_t agent) {

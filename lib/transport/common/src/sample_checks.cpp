@@ -89,7 +89,8 @@ std::optional<DropReason> check(const bus::TruthSample& s, const SampleLimits& l
 }
 
 std::optional<DropReason> check(const bus::StatusSample& s, const SampleLimits&) {
-  if (s.process.empty() || s.process.size() > 128) return DropReason::bad_length;
+  if (s.process.empty() || s.process.size() > 128 || s.run.size() > 64)
+    return DropReason::bad_length;
   if (!finite(s.latency_s) || !finite(s.epoch_s)) return DropReason::non_finite;
   return std::nullopt;
 }

@@ -20,7 +20,13 @@ QosPolicy QosPolicy::defaults(int depth) {
   for (auto& q : p.topics) q.depth = depth;
   p[Topic::status].deadline_s = 1.0;
   p[Topic::status].liveliness_s = 2.0;
-  p[Topic::truth].transient_local = true;
+  // Transient-local wherever a sample is needed again: a reader of another
+  // vendor that missed a writer's first heartbeat would otherwise start its
+  // session at that heartbeat and never ask for what was lost before it
+  // (Cyclone DDS reading Fast DDS, docs/transport.md#durability). Status
+  // is news, not history.
+  for (Topic t : {Topic::pose, Topic::prediction, Topic::command, Topic::actuation, Topic::truth})
+    p[t].transient_local = true;
   return p;
 }
 

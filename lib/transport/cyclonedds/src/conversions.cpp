@@ -84,6 +84,9 @@ smcpc_msg_StatusSample to_wire(const bus::StatusSample& s) {
   w.dropped_samples = s.dropped_samples;
   w.latency_s = s.latency_s;
   w.epoch_s = s.epoch_s;
+  const std::size_t r = std::min(s.run.size(), sizeof(w.run) - 1);
+  std::memcpy(w.run, s.run.data(), r);
+  w.run[r] = '\0';
   return w;
 }
 
@@ -146,6 +149,7 @@ bus::StatusSample from_wire(const smcpc_msg_StatusSample& w) {
   s.dropped_samples = w.dropped_samples;
   s.latency_s = w.latency_s;
   s.epoch_s = w.epoch_s;
+  s.run.assign(w.run, strnlen(w.run, sizeof(w.run)));
   return s;
 }
 

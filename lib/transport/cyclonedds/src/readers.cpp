@@ -94,12 +94,13 @@ void CycloneDdsBus::create_reader() {
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_requested_incompatible_qos(listener, &Callbacks::requested_incompatible_qos<T>);
   if (listen) dds_lset_data_available(listener, &Callbacks::data_available<T>);
-  // A routed topic's reader reads its partitions, a subscriber's QoS.
+  // A reader in partitions (a route's, the run's) reads them through a
+  // subscriber's QoS; one in the default partition is the participant's.
   dds_entity_t parent = participant_->handle();
-  const auto& route = options().routes[index(t)];
-  if (route.routed()) {
+  const auto partitions = reader_partitions(t);
+  if (!(partitions.size() == 1 && partitions.front().empty())) {
     std::vector<const char*> names;
-    for (const auto& partition : route.reads) names.push_back(partition.c_str());
+    for (const auto& partition : partitions) names.push_back(partition.c_str());
     const cyclonedds::QosPtr sq(dds_create_qos());
     dds_qset_partition(sq.get(), static_cast<uint32_t>(names.size()), names.data());
     parent = dds_create_subscriber(participant_->handle(), sq.get(), nullptr);

@@ -6,6 +6,8 @@ namespace smcpc::transport::fastdds {
 
 // The StatusSample.process bound of the IDL (string<128>).
 constexpr std::size_t kProcessBound = 128;
+// And of StatusSample.run (string<64>).
+constexpr std::size_t kRunBound = 64;
 
 void to_wire(const bus::PoseSample& in, msg::PoseSample& out) {
   out.agent(in.agent);
@@ -52,6 +54,7 @@ void to_wire(const bus::StatusSample& in, msg::StatusSample& out) {
   out.dropped_samples(in.dropped_samples);
   out.latency_s(in.latency_s);
   out.epoch_s(in.epoch_s);
+  out.run(in.run.substr(0, kRunBound));
 }
 
 void from_wire(const msg::PoseSample& in, bus::PoseSample& out) {
@@ -101,6 +104,7 @@ void from_wire(const msg::StatusSample& in, bus::StatusSample& out) {
   out.dropped_samples = in.dropped_samples();
   out.latency_s = in.latency_s();
   out.epoch_s = in.epoch_s();
+  out.run = in.run();
 }
 
 }  // namespace smcpc::transport::fastdds

@@ -224,13 +224,13 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
     }
   }
 
-  // The subscriber of topic t's reader: the shared one, or for a routed
-  // topic one reading its partitions.
+  // The subscriber of topic t's reader: the shared one (the default
+  // partition), or one reading the topic's partitions (a route's, the run's).
   dds::Subscriber* subscriber_for(Topic t) {
-    const auto& route = options().routes[static_cast<std::size_t>(t)];
-    if (!route.routed()) return subscriber_;
+    const auto partitions = reader_partitions(t);
+    if (partitions.size() == 1 && partitions.front().empty()) return subscriber_;
     dds::SubscriberQos sq = dds::SUBSCRIBER_QOS_DEFAULT;
-    for (const auto& partition : route.reads) sq.partition().push_back(partition.c_str());
+    for (const auto& partition : partitions) sq.partition().push_back(partition.c_str());
     dds::Subscriber* sub = participant_->create_subscriber(sq);
     if (sub == nullptr) fail("subscriber of " + std::string(topic_name(t)));
     return sub;

@@ -95,6 +95,9 @@ struct StatusSample {
   /// chooses it after the start barrier; see services/common/run_member.hpp);
   /// 0 until then and in lockstep.
   double epoch_s = 0.0;
+  /// The run the process belongs to (transport.run_id, at most 64
+  /// characters): what `smcpc launch` names when it finds another run.
+  std::string run;
 };
 
 }  // namespace smcpc::bus

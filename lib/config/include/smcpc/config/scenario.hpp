@@ -53,9 +53,14 @@ struct QosConfig {
   std::map<std::string, TopicQosConfig> topics;
 };
 
+/// transport.run_id's longest (the status topic's string<64>).
+inline constexpr std::size_t kMaxRunIdLength = 64;
+
 struct Transport {
   std::string vendor{schema_default_string("transport.vendor")};
   int domain_id = schema_default_int("transport.domain_id");
+  /// Empty: none given (smcpc launch makes one; see transport.run_id).
+  std::string run_id;
   QosConfig qos;
 };
 
@@ -262,6 +267,7 @@ struct LaunchConfig {
   double grace_period = schema_default_number("launch.grace_period");
   double start_timeout = schema_default_number("launch.start_timeout");
   double wait_report = schema_default_number("launch.wait_report");
+  double look_for_runs = schema_default_number("launch.look_for_runs");
 };
 
 struct Scenario {

@@ -68,6 +68,11 @@ inline constexpr SchemaEntry kRows[] = {
   keyword("transport.vendor", v::kVendors, "inprocess",
           "the bus implementation (simulate always uses the in-process bus)"),
   integer("transport.domain_id", "", 0, 232, 0, "DDS domain (ports 7400 + 250 d)"),
+  name("transport.run_id",
+       "the run's identity on its DDS domain: a process uses only the samples of its own run")
+      .defaults_to("smcpc launch makes one per launch; when hosts places processes on other "
+                   "hosts, one from the scenario file's bytes, the same on every host")
+      .also("at most 64 characters"),
   section("transport.qos", "DDS quality of service of every topic"),
   integer("transport.qos.depth", "samples", 1, 100000, 16,
           "keep-last history depth of every topic"),
@@ -292,6 +297,9 @@ inline constexpr SchemaEntry kRows[] = {
          "a process fails when its DDS peers have not all matched and said ready by then"),
   number("launch.wait_report", "s", kPositive, 5.0,
          "a lockstep wait (or the start barrier) this long logs what it is waiting for"),
+  number("launch.look_for_runs", "s", kNonNegative, 1.0,
+         "how long smcpc launch listens for other live runs on the DDS domain before it "
+         "starts (it names them, and this run stays apart from them); 0: it does not look"),
 };
 // clang-format on
 

@@ -60,7 +60,20 @@ struct DdsOptions {
   bool loopback_only = true;
   /// Per topic; all unrouted by default.
   Routes routes{};
+  /// The run this bus belongs to (transport.run_id). Non-empty: every
+  /// writer and reader is in the run's partitions (run_partition()), so two
+  /// runs on one domain never match; empty: the default partition, as one
+  /// run alone on its domain.
+  std::string run;
+  /// A bus that only watches (smcpc launch looking for other runs): its
+  /// readers read every run's partitions, its writers are in none of them.
+  bool watch_every_run = false;
 };
+
+/// The DDS partition of `partition` (a route's, or "" for an unrouted topic)
+/// in run `run`: "smcpc/run/<run>" or "smcpc/run/<run>/<partition>"; with an
+/// empty run, `partition` itself.
+std::string run_partition(const std::string& run, const std::string& partition);
 
 namespace detail {
 // One write(const T&, writer) hook per sample type, for the backends.
@@ -131,8 +144,13 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   std::uint64_t unrouted() const { return unrouted_.total(); }
 
   /// The partitions this bus has a writer in for `topic`, in writer order:
-  /// `routes[topic].writes` when routed, else the one default partition ("").
+  /// `routes[topic].writes` when routed, else the one default partition
+  /// (""), each as run_partition() names it.
   std::vector<std::string> writer_partitions(Topic topic) const;
+  /// The partitions the reader of `topic` reads: `routes[topic].reads`
+  /// when routed, else {""}, each as run_partition() names it; {""} means
+  /// the participant's default subscriber.
+  std::vector<std::string> reader_partitions(Topic topic) const;
 
  protected:
   // A backend implements, per sample type,
