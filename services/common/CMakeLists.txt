@@ -16,7 +16,7 @@ target_link_libraries(smcpc_device_service PUBLIC smcpc_service smcpc_runtime sm
 
 # What a scenario asks of the transport (DdsOptions): above both the
 # configuration and the transport, so that no backend links the YAML parser.
-add_library(smcpc_scenario_transport STATIC dds_options.cpp)
+add_library(smcpc_scenario_transport STATIC dds_options.cpp lan.cpp)
 target_include_directories(smcpc_scenario_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smcpc_scenario_transport PUBLIC smcpc_config smcpc_transport_common
                                                PRIVATE smcpc_warnings)

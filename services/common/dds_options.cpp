@@ -1,5 +1,7 @@
 #include "dds_options.hpp"
 
+#include "lan.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +17,7 @@ DdsOptions dds_options(const config::Scenario& sc) {
   DdsOptions o;
   o.domain_id = sc.transport.domain_id;
   o.run = sc.transport.run_id;
+  o.lan = resolve_lan(sc);
   o.qos = QosPolicy::defaults(sc.transport.qos.depth);
   o.qos.heartbeat_s = sc.transport.qos.heartbeat;
   // Truth: nothing waits for the recorder, so the plant may be many steps

@@ -8,10 +8,12 @@
 
 namespace smcpc::service {
 
-/// The DDS options a scenario asks for: its domain, the QoS of
+/// The DDS options a scenario asks for: its domain and run id, the QoS of
 /// transport.qos with its per-topic overrides (on top of the defaults:
-/// reliable, volatile, keep-last; status with deadline and liveliness), and
-/// sample limits derived from its agents and horizons.
+/// reliable, keep-last, transient-local but status; status with deadline and
+/// liveliness), sample limits derived from its agents and horizons, and with
+/// transport.network: lan this host's interface (lan.hpp; throws
+/// std::invalid_argument when it does not exist here).
 transport::DdsOptions dds_options(const config::Scenario& scenario);
 
 }  // namespace smcpc::service

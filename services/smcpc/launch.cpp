@@ -22,6 +22,7 @@
 #include "child_spec.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "lan.hpp"
 #include "launch_plan.hpp"
 #include "load_scenario.hpp"
 #include "other_runs.hpp"
@@ -229,6 +230,12 @@ int run_launch(Args args) {
   }
   const auto topology = runtime::plan_topology(*scenario);
   if (!vendors_usable(*scenario, topology)) return service::kExitUsage;
+  try {
+    (void)service::resolve_lan(*scenario);  // transport.network: lan on this host
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "smcpc launch: " << e.what() << '\n';
+    return service::kExitUsage;
+  }
   const std::string host = args.host.value_or("localhost");
   const auto share = launch::processes_on(topology, host);
   if (share.here.empty()) {

@@ -25,3 +25,19 @@ foreach(case ${_e2e_cases})
   math(EXPR _e2e_domain "${_e2e_domain} + 1")
   math(EXPR _e2e_port "${_e2e_port} + 10")
 endforeach()
+
+# Three hosts on a LAN of their own (lan_test.py): network namespaces joined
+# by a bridge, one launcher per host, transport.network: lan with multicast
+# or with unicast peers, per vendor and mixed.
+foreach(mode multicast peers)
+  foreach(vendor fastdds cyclonedds mixed)
+    set(case lan-${mode}-${vendor})
+    add_test(NAME e2e_${case}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lan_test.py
+                     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case} ${_e2e_domain} ${_e2e_port})
+    set_tests_properties(e2e_${case} PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
+    math(EXPR _e2e_domain "${_e2e_domain} + 1")
+    math(EXPR _e2e_port "${_e2e_port} + 10")
+  endforeach()
+endforeach()

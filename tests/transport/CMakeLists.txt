@@ -1,6 +1,6 @@
 # Transport tests (label `transport`): the contract suite per backend, and
 # process-level tests with real DDS between processes, mixed vendors included.
-add_executable(transport_contract_tests contract_test.cpp)
+add_executable(transport_contract_tests contract_test.cpp lan_test.cpp network_profiles_test.cpp)
 target_link_libraries(transport_contract_tests PRIVATE smcpc_transport smcpc_scenario_transport GTest::gtest_main
                                                smcpc_warnings)
 # Fast DDS 2.9 (built with statistics) trips ASan's new-delete-type-mismatch

@@ -233,17 +233,21 @@ TEST_P(BusContract, BurstOfTenThousandArrivesInOrderWithoutLoss) {
     ASSERT_EQ(items[static_cast<size_t>(k)].step, k) << "out of order at " << k;
 }
 
-TEST_P(BusContract, ReaderThatJoinsLateGetsOnlyNewSamples) {
+// Status is volatile on every backend: what was said before a reader
+// joined is not news to it.
+TEST_P(BusContract, StatusReaderThatJoinsLateGetsOnlyNewSamples) {
   auto pair = make_pair(options(3));
-  // A reader on another topic makes sure the writer's participant is up.
-  for (int k = 0; k < 5; ++k) pair.writer->publish(bus::PoseSample{1, k, 1.0, 2.0, 3.0});
-  Inbox<bus::PoseSample> poses;
-  pair.reader->subscribe(bus::Handler<bus::PoseSample>([&](const auto& s) { poses.push(s); }));
-  wait_matched(pair.writer, pair.reader, Topic::pose);
-  pair.writer->publish(bus::PoseSample{1, 100, 1.0, 2.0, 3.0});
-  ASSERT_TRUE(poses.wait_for(1));
+  auto status = [](Step k) {
+    return bus::StatusSample{"plant", k, bus::StatusSample::State::running, 0, 0, 0, 0.0, 0.0, {}};
+  };
+  for (int k = 0; k < 5; ++k) pair.writer->publish(status(k));
+  Inbox<bus::StatusSample> seen;
+  pair.reader->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { seen.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::status);
+  pair.writer->publish(status(100));
+  ASSERT_TRUE(seen.wait_for(1));
   std::this_thread::sleep_for(100ms);  // let anything stale that would come arrive
-  const auto items = poses.items();
+  const auto items = seen.items();
   ASSERT_EQ(items.size(), 1u) << "a volatile reader received samples from before it joined";
   EXPECT_EQ(items.front().step, 100);
 }
@@ -417,6 +421,25 @@ TEST_P(DdsContract, HandlersRunOffThePublishersThreadAndMayPublish) {
   }
 }
 
+// The sample topics are transient-local (docs/transport.md#durability): a
+// reader that joins late first gets what is still in the writer's keep-last
+// history, per agent, in order, then the new samples.
+TEST_P(DdsContract, LateReaderOfASampleTopicGetsTheWritersHistory) {
+  constexpr int kDepth = 4;
+  auto pair = make_pair(options(11, kDepth));
+  for (Step k = 0; k < 10; ++k) pair.writer->publish(bus::PoseSample{1, k, 1.0, 2.0, 3.0});
+  Inbox<bus::PoseSample> poses;
+  pair.reader->subscribe(bus::Handler<bus::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  ASSERT_TRUE(poses.wait_for(kDepth));  // the history comes with the match
+  pair.writer->publish(bus::PoseSample{1, 100, 1.0, 2.0, 3.0});
+  ASSERT_TRUE(poses.wait_for(kDepth + 1));
+  std::this_thread::sleep_for(100ms);  // room for anything that should not come
+  std::vector<Step> steps;
+  for (const auto& p : poses.items()) steps.push_back(p.step);
+  EXPECT_EQ(steps, (std::vector<Step>{6, 7, 8, 9, 100}));
+}
+
 // Routed topics (DdsOptions::routes): a sample about agent i goes through the
 // writer of i's partition and reaches only readers of that partition; one
 // whose partition the bus has no writer in is counted, not sent.
@@ -517,6 +540,21 @@ TEST_P(DdsContract, TwoRunsOnOneDomainNeverMix) {
   // The watcher's writers are in no run's partition.
   EXPECT_EQ(dynamic_cast<DdsBus*>(watcher.get())->matched_readers(Topic::command), 0);
   EXPECT_EQ(w->matched_readers(Topic::command), 1);  // a2 only
+}
+
+// transport.network: lan with peers, on loopback (the one interface every
+// test host has): the vendor loads the profile made for it and two
+// participants find each other by unicast.
+TEST_P(DdsContract, LanWithPeersDiscoversByUnicastOnly) {
+  auto o = options(12);
+  o.lan = LanOptions{"lo", "127.0.0.1", {"127.0.0.1"}};
+  auto pair = make_pair(o);
+  Inbox<bus::PoseSample> poses;
+  pair.reader->subscribe(bus::Handler<bus::PoseSample>([&](const auto& s) { poses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::pose);
+  pair.writer->publish(bus::PoseSample{1, 7, 1.0, 2.0, 3.0});
+  ASSERT_TRUE(poses.wait_for(1));
+  EXPECT_EQ(poses.items().front().step, 7);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, DdsContract, ::testing::ValuesIn(dds_vendors()),

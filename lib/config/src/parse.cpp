@@ -1,5 +1,6 @@
 #include "parse.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -13,6 +14,8 @@
 namespace smcpc::config::detail {
 namespace {
 
+static_assert(schema_enum_is("transport.network", Network::loopback, "loopback") &&
+              schema_enum_is("transport.network", Network::lan, "lan"));
 static_assert(schema_enum_is("timing.clock", Clock::lockstep, "lockstep") &&
               schema_enum_is("timing.clock", Clock::realtime, "realtime"));
 static_assert(schema_enum_is("controller.observer.kind", ObserverKind::kalman, "kalman") &&
@@ -125,8 +128,46 @@ class Parser {
         }
       }
     }
+    read_transport_network(*m, transport);
     if (const Cursor* c = m->get(schema_at("transport.qos"))) {
       read_qos(*c, transport.qos);
+    }
+  }
+
+  // transport.network, .interface and .peers; the last two only with lan
+  // (whether the interface exists is a question for the host that runs a
+  // process, see services/common/lan.hpp).
+  void read_transport_network(const MapView& m, Transport& transport) {
+    r_.read(m, schema_at("transport.network"), transport.network);
+    const bool lan = transport.network == Network::lan;
+    auto lan_only = [&](const Cursor& c, std::string_view key) {
+      if (!lan)
+        r_.fail(c, std::string(key) + " is for transport.network: lan (this run is on loopback)");
+      return lan;
+    };
+    if (const Cursor* c = m.get(schema_at("transport.interface"))) {
+      if (!c->node.IsScalar() || c->node.Scalar().empty() ||
+          !std::all_of(c->node.Scalar().begin(), c->node.Scalar().end(), is_host_character)) {
+        r_.fail(*c, "expected an interface name or IPv4 address (only " +
+                        std::string(kHostCharacters) + "), got " + Reader::describe(c->node));
+      } else if (lan_only(*c, "transport.interface")) {
+        transport.interface = c->node.Scalar();
+        transport.interface_mark = r_.mark(*c);
+      }
+    }
+    if (const Cursor* c = m.get(schema_at("transport.peers"))) {
+      std::vector<std::string> peers;
+      if (const auto list = r_.list(*c, "a list of IPv4 addresses")) {
+        for (const Cursor& entry : *list) {
+          if (entry.node.IsScalar() && is_ipv4(entry.node.Scalar())) {
+            peers.push_back(entry.node.Scalar());
+          } else {
+            r_.fail(entry, "expected an IPv4 address as a dotted quad (such as 192.0.2.10), got " +
+                               Reader::describe(entry.node));
+          }
+        }
+      }
+      if (lan_only(*c, "transport.peers")) transport.peers = std::move(peers);
     }
   }
 

@@ -7,10 +7,7 @@
 #include "parse_sections.hpp"
 
 namespace smcpc::config::detail {
-namespace {
 
-// A dotted-quad IPv4 address: four decimal parts 0..255, without leading zeros
-// (which some parsers read as octal), as inet_pton(AF_INET) accepts.
 bool is_ipv4(std::string_view text) {
   int parts = 0;
   std::size_t i = 0;
@@ -35,6 +32,8 @@ bool is_ipv4(std::string_view text) {
     ++i;
   }
 }
+
+namespace {
 
 constexpr EndpointRows kPlantRows{schema_at("devices.plant"), schema_at("devices.plant.host"),
                                   schema_at("devices.plant.port")};

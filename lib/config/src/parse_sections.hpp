@@ -12,6 +12,10 @@
 
 namespace smcpc::config::detail {
 
+/// A dotted-quad IPv4 address: four decimal parts 0..255, without leading
+/// zeros (which some parsers read as octal), as inet_pton(AF_INET) accepts.
+bool is_ipv4(std::string_view text);
+
 /// A list of names; each entry that is a name is kept with its position.
 /// `expected` completes "expected ..." when it is not a list.
 std::vector<NameRef> read_names(Reader& reader, const Cursor& at, std::string_view expected);

@@ -49,6 +49,8 @@ std::string base_range(const SchemaEntry& e) {
       return "only " + std::string(kHostCharacters);
     case KeyType::address:
       return "dotted quad, such as 127.0.0.1";
+    case KeyType::addresses:
+      return "each a dotted quad";
     case KeyType::keyword:
       return detail::join(e.values);
     case KeyType::keyword_or_map:
@@ -100,6 +102,8 @@ std::string schema_type_text(const SchemaEntry& e) {
       return "host name";
     case KeyType::address:
       return "IPv4 address";
+    case KeyType::addresses:
+      return "list of IPv4 addresses";
     case KeyType::keyword:
       return "keyword";
     case KeyType::keyword_or_map:

@@ -11,6 +11,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_library(smcpc_transport_common STATIC
   src/dds_bus.cpp
   src/sample_checks.cpp
+  src/network_profiles.cpp
   src/topics.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/loopback_configs.cpp)
 target_include_directories(smcpc_transport_common PUBLIC include)

@@ -93,6 +93,37 @@ TEST(Network, BadEntriesAreRefusedAtTheirPosition) {
   expect_refused("network: {seed: -1}\n", 7, 17, "network.seed");
 }
 
+// transport.network, .interface and .peers (whether the interface exists is
+// checked on the host that runs a process: tests/transport/lan_test.cpp).
+TEST(TransportNetwork, LoopbackByDefaultLanWithInterfaceAndPeers) {
+  const auto plain = load_scenario_from_string(kBase, "net.yaml");
+  EXPECT_EQ(plain.transport.network, Network::loopback);
+  EXPECT_TRUE(plain.transport.interface.empty());
+  EXPECT_TRUE(plain.transport.peers.empty());
+  const auto lan = load_scenario_from_string(
+      kBase + "transport: {network: lan, interface: veth-a.1, peers: [10.0.0.2, 192.0.2.10]}\n",
+      "net.yaml");
+  EXPECT_EQ(lan.transport.network, Network::lan);
+  EXPECT_EQ(lan.transport.interface, "veth-a.1");
+  EXPECT_EQ(lan.transport.interface_mark.line, 7);
+  EXPECT_EQ(lan.transport.peers, (std::vector<std::string>{"10.0.0.2", "192.0.2.10"}));
+  // The interface may be given by address, and per host with --set.
+  const auto by_address = load_scenario_from_string(kBase + "transport: {network: lan}\n",
+                                                    "net.yaml", {"transport.interface=10.0.0.7"});
+  EXPECT_EQ(by_address.transport.interface, "10.0.0.7");
+}
+
+TEST(TransportNetwork, BadValuesAreRefusedAtTheirPosition) {
+  expect_refused("transport: {network: wan}\n", 7, 22, "loopback, lan");
+  expect_refused("transport: {network: lan, peers: [10.0.0.1, 10.0.0.300]}\n", 7, 45,
+                 "IPv4 address");
+  expect_refused("transport: {network: lan, peers: [010.0.0.1]}\n", 7, 35, "dotted quad");
+  expect_refused("transport: {network: lan, peers: 10.0.0.1}\n", 7, 34, "list of IPv4");
+  expect_refused("transport: {network: lan, interface: 'eth 0'}\n", 7, 38, "interface name");
+  expect_refused("transport: {interface: eth0}\n", 7, 24, "transport.network: lan");
+  expect_refused("transport: {peers: [10.0.0.1]}\n", 7, 20, "transport.network: lan");
+}
+
 TEST(Network, ExtremesAreAccepted) {
   const Scenario s = load_scenario_from_string(kBase + R"(network:
   impairments:

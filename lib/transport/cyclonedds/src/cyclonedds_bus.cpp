@@ -1,6 +1,7 @@
 // CycloneDdsBus: construction, writers, matching and shutdown. Readers and
 // the delivery thread are in readers.cpp.
 #include "smcpc/transport/cyclonedds_bus.hpp"
+#include "smcpc/transport/network_profiles.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -29,8 +30,8 @@ std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options) {
 
 CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)
     : ImplementWrites("cyclonedds", options),
-      participant_(
-          std::make_unique<cyclonedds::Participant>(options.domain_id, options.loopback_only)),
+      participant_(std::make_unique<cyclonedds::Participant>(
+          options.domain_id, options.loopback_only, cyclonedds_config(options.lan))),
       write_failure_log_(std::make_unique<RateLimiter>()),
       delivery_error_log_(std::make_unique<RateLimiter>()),
       qos_log_(std::make_unique<RateLimiter>()) {

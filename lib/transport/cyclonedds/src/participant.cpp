@@ -5,8 +5,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "smcpc/transport/loopback_configs.hpp"
-
 namespace smcpc::transport::cyclonedds {
 namespace {
 
@@ -37,13 +35,11 @@ bool user_config_present() {
   return uri != nullptr && *uri != '\0';
 }
 
-void acquire_domain(int id) {
+void acquire_domain(int id, const std::string& config) {
   std::lock_guard<std::mutex> lock(domains_mutex());
   SharedDomain& d = domains()[id];
   if (d.users == 0) {
-    // The string_view covers a string literal, so data() is NUL-terminated.
-    const dds_entity_t dom =
-        dds_create_domain(static_cast<dds_domainid_t>(id), cyclonedds_loopback_config().data());
+    const dds_entity_t dom = dds_create_domain(static_cast<dds_domainid_t>(id), config.c_str());
     if (dom < 0) {
       domains().erase(id);
       throw std::runtime_error(
@@ -75,7 +71,8 @@ dds_return_t check(dds_return_t rc, const std::string& what) {
   return rc;
 }
 
-Participant::Participant(int domain_id, bool loopback_only) : domain_id_(domain_id) {
+Participant::Participant(int domain_id, bool loopback_only, const std::string& config)
+    : domain_id_(domain_id) {
   if (domain_id < 0 || domain_id > kMaxDomainId) {
     throw std::invalid_argument("cyclonedds: domain id " + std::to_string(domain_id) +
                                 " outside 0.." + std::to_string(kMaxDomainId));
@@ -83,7 +80,7 @@ Participant::Participant(int domain_id, bool loopback_only) : domain_id_(domain_
   // A user's CYCLONEDDS_URI wins: Cyclone reads it when the participant
   // creates the domain implicitly.
   if (loopback_only && !user_config_present()) {
-    acquire_domain(domain_id);
+    acquire_domain(domain_id, config);
     holds_domain_ = true;
   }
   const dds_entity_t pp =

@@ -15,13 +15,15 @@ std::string error_text(const std::string& what, dds_return_t rc);
 dds_return_t check(dds_return_t rc, const std::string& what);
 
 /// A DomainParticipant. With `loopback_only` and no CYCLONEDDS_URI in the
-/// environment, its domain is created explicitly from the shipped loopback
-/// configuration; that domain is shared by every Participant of the same id
-/// in this process and deleted with the last of them.
+/// environment, its domain is created explicitly from `config` (the shipped
+/// loopback configuration, or the one made for transport.network: lan);
+/// that domain is shared by every Participant of the same id in this
+/// process (the first one's configuration holds) and deleted with the last
+/// of them.
 class Participant {
  public:
   /// Throws std::invalid_argument for a domain id outside 0..232.
-  Participant(int domain_id, bool loopback_only);
+  Participant(int domain_id, bool loopback_only, const std::string& config);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -6,11 +6,13 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <cstdlib>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 
 #include "smcpc/transport/loopback_configs.hpp"
+#include "smcpc/transport/network_profiles.hpp"
 
 namespace smcpc::transport::fastdds {
 
@@ -33,31 +35,51 @@ void disable_intraprocess_delivery() {
   });
 }
 
+// Parses each profile text once per process and returns the name of its
+// participant profile, to be fetched by name: the factory's cached default
+// QoS is not refreshed by a later load (docs/transport.md#profile-loading-pitfall).
+std::string load_profile(const std::optional<LanOptions>& lan) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> loaded;  // profile text -> participant profile
+  const std::lock_guard lock(mutex);
+  std::string name = kFastDdsLoopbackProfile;
+  std::string xml;
+  if (lan) {
+    name = "smcpc_lan_" + std::to_string(loaded.size());
+    xml = fastdds_lan_profiles(*lan, name);
+    // The same interface and peers again: the same text but for the name.
+    for (const auto& [text, known] : loaded) {
+      if (text == fastdds_lan_profiles(*lan, known)) return known;
+    }
+  } else {
+    xml = std::string(fastdds_loopback_profile());
+    if (const auto it = loaded.find(xml); it != loaded.end()) return it->second;
+  }
+  auto* factory = DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_string(xml.data(), xml.size()) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(
+        "fastdds: cannot load the participant profile '" + name + "'" +
+        (lan ? " made for interface " + lan->interface : std::string(" (config/dds/fastdds-loopback.xml)")));
+  }
+  loaded.emplace(xml, name);
+  return name;
+}
+
 }  // namespace
 
-DomainParticipant* create_participant(int domain_id, bool loopback_only) {
+DomainParticipant* create_participant(int domain_id, bool loopback_only,
+                                      const std::optional<LanOptions>& lan) {
   disable_intraprocess_delivery();
   auto* factory = DomainParticipantFactory::get_instance();
   const char* user_file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   const bool user_profiles = user_file != nullptr && *user_file != '\0';
   DomainParticipant* p = nullptr;
   if (loopback_only && !user_profiles) {
-    // Parse the shipped profile once per process and fetch it by name: the
-    // factory's cached default QoS is not refreshed by a later load
-    // (docs/transport.md#profile-loading-pitfall).
-    static std::once_flag once;
-    static ReturnCode_t loaded = ReturnCode_t::RETCODE_ERROR;
-    std::call_once(once, [&] {
-      const auto xml = fastdds_loopback_profile();
-      loaded = factory->load_XML_profiles_string(xml.data(), xml.size());
-    });
+    const std::string profile = load_profile(lan);
     DomainParticipantQos qos;
-    if (loaded != ReturnCode_t::RETCODE_OK ||
-        factory->get_participant_qos_from_profile("smcpc_loopback", qos) !=
-            ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error(
-          "fastdds: cannot load the participant profile 'smcpc_loopback' "
-          "(config/dds/fastdds-loopback.xml)");
+    if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("fastdds: no participant profile '" + profile +
+                               "' after loading it");
     }
     p = factory->create_participant(domain_id, qos);
   } else {

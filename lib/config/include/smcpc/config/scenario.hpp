@@ -32,6 +32,7 @@ using Vec3 = std::array<double, 3>;  ///< one value per axis: x, y, phi
 // Enums read from a keyword list their enumerators in the order of the
 // row's values (checked where they are parsed).
 enum class Clock { lockstep, realtime };
+enum class Network { loopback, lan };
 
 struct Timing {
   double sample_time = schema_default_number("timing.sample_time");  ///< T
@@ -61,6 +62,12 @@ struct Transport {
   int domain_id = schema_default_int("transport.domain_id");
   /// Empty: none given (smcpc launch makes one; see transport.run_id).
   std::string run_id;
+  /// transport.network: lan makes DDS use `interface` (empty: the default
+  /// route's) and, with `peers`, unicast discovery.
+  Network network = schema_default_enum<Network>("transport.network");
+  std::string interface;
+  std::vector<std::string> peers;
+  SourceMark interface_mark;  ///< where transport.interface was given, if it was
   QosConfig qos;
 };
 

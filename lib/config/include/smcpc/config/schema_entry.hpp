@@ -20,6 +20,7 @@ enum class KeyType {
   names,           ///< a list of names (references to other entries)
   host,            ///< a host label: kHostCharacters
   address,         ///< an IPv4 dotted quad
+  addresses,       ///< a list of IPv4 dotted quads
   keyword,         ///< one of `values`
   keyword_or_map,  ///< one of `values`, or a map of the keys below it
   boolean,
@@ -164,6 +165,9 @@ constexpr SchemaEntry name(std::string_view path, std::string_view meaning) {
 }
 constexpr SchemaEntry names(std::string_view path, std::string_view meaning) {
   return row(path, KeyType::names, meaning);
+}
+constexpr SchemaEntry addresses(std::string_view path, std::string_view meaning) {
+  return row(path, KeyType::addresses, meaning);
 }
 constexpr SchemaEntry host(std::string_view path, std::string_view meaning) {
   return row(path, KeyType::host, meaning);

@@ -42,6 +42,8 @@ inline constexpr std::string_view kAuto[] = {"auto"};
 inline constexpr std::string_view kCommandTails[] = {"hold", "predicted"};
 // What an impairment applies to (network.impairments[].flow).
 inline constexpr std::string_view kFlows[] = {"pose", "prediction", "command", "any"};
+// Where a run's DDS traffic goes (transport.network).
+inline constexpr std::string_view kNetworks[] = {"loopback", "lan"};
 }  // namespace schema_values
 
 /// How far a thruster direction's length may be from 1 (it is then normalised,
@@ -73,6 +75,16 @@ inline constexpr SchemaEntry kRows[] = {
       .defaults_to("smcpc launch makes one per launch; when hosts places processes on other "
                    "hosts, one from the scenario file's bytes, the same on every host")
       .also("at most 64 characters"),
+  keyword("transport.network", v::kNetworks, "loopback",
+          "loopback: DDS stays on this machine; lan: DDS uses one network interface, to reach "
+          "processes on other hosts"),
+  host("transport.interface", "lan: the interface DDS sends and listens on, by name or by "
+                              "IPv4 address (--set it per host where they differ)")
+      .defaults_to("the interface of the default route"),
+  addresses("transport.peers",
+            "lan: discover the other hosts by unicast to these addresses instead of by "
+            "multicast (cloud networks rarely carry multicast)")
+      .defaults_to("none: multicast discovery"),
   section("transport.qos", "DDS quality of service of every topic"),
   integer("transport.qos.depth", "samples", 1, 100000, 16,
           "keep-last history depth of every topic"),

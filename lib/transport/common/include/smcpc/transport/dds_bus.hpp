@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -50,6 +51,13 @@ struct TopicRoute {
 };
 using Routes = std::array<TopicRoute, bus::kTopicCount>;
 
+/// transport.network: lan, resolved on this host (services/common/lan.hpp).
+struct LanOptions {
+  std::string interface;           ///< its name, e.g. "eth0"
+  std::string address;             ///< its IPv4 address: DDS sends and listens only there
+  std::vector<std::string> peers;  ///< unicast discovery to these; empty: multicast
+};
+
 struct DdsOptions {
   Delivery delivery = Delivery::listener;
   int domain_id = 0;  ///< 0..232
@@ -58,6 +66,9 @@ struct DdsOptions {
   /// Confine discovery and traffic to loopback with the shipped config/dds
   /// files, unless the user set CYCLONEDDS_URI / FASTRTPS_DEFAULT_PROFILES_FILE.
   bool loopback_only = true;
+  /// With loopback_only: set, the one LAN interface instead of loopback,
+  /// with a profile made from it (network_profiles.hpp).
+  std::optional<LanOptions> lan;
   /// Per topic; all unrouted by default.
   Routes routes{};
   /// The run this bus belongs to (transport.run_id). Non-empty: every

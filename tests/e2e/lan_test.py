@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""End-to-end over a LAN of its own (ctest label e2e): three hosts, each a
+network namespace with a veth into a bridge, one `smcpc launch --host H` per
+host, transport.network: lan.
+
+usage: lan_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE DOMAIN PORT
+
+cases: lan-multicast-VENDOR, lan-peers-VENDOR (VENDOR: fastdds, cyclonedds,
+mixed): the table host runs the plant, the gateways and the recorder; hosts
+ca and cb one cloud node each. The trajectory equals `simulate`'s byte for
+byte; a capture on the bridge holds UDP between the three addresses only
+(and, multicast, to the DDS multicast group; with peers no multicast at
+all); a capture on each host's lo holds no 127.0.0.0/8 traffic.
+
+Nothing in the namespace the test starts in changes: the test re-runs
+itself in a private network namespace (unshare -n) that holds the bridge,
+and each host is a namespace held by a `sleep` child of its own, so that all
+of them, their veths and the bridge go away with their processes, even when
+the test is killed. Every wait is bounded.
+"""
+import ipaddress
+import json
+import os
+import subprocess
+import sys
+import time
+
+BIN, SRC, WORK, CASE, DOMAIN, PORT = sys.argv[1:7]
+DOMAIN = int(DOMAIN)
+PORT = int(PORT)
+LAUNCH = os.path.join(BIN, "smcpc")
+HERE = os.path.dirname(os.path.abspath(__file__))
+SUBNET = ipaddress.ip_network(f"10.{200 + DOMAIN % 50}.{DOMAIN}.0/24")
+HOSTS = {"table": 1, "ca": 2, "cb": 3}  # host -> last byte of its address
+LIFETIME_S = 400  # the hosts' namespaces outlive a killed test by at most this
+
+
+def fail(message):
+    print(f"FAIL [{CASE}]: {message}", flush=True)
+    sys.exit(1)
+
+
+def run(args, timeout, **kw):
+    return subprocess.run(args, capture_output=True, text=True, timeout=timeout, **kw)
+
+
+def must(args, timeout=30):
+    p = run(args, timeout)
+    if p.returncode != 0:
+        fail(f"{' '.join(args)}: {p.stderr.strip()}")
+    return p
+
+
+def address(host):
+    return str(SUBNET.network_address + HOSTS[host])
+
+
+def same_files(a, b):
+    with open(a, "rb") as f, open(b, "rb") as g:
+        return f.read() == g.read()
+
+
+def make_hosts():
+    """The bridge here, one namespace per host (pid of its holder)."""
+    must(["ip", "link", "set", "lo", "up"])
+    must(["ip", "link", "add", "br0", "type", "bridge"])
+    must(["ip", "link", "set", "br0", "up"])
+    holders = {}
+    for host in HOSTS:
+        holder = subprocess.Popen(["unshare", "-n", "sleep", str(LIFETIME_S)])
+        holders[host] = holder
+        # unshare has made the namespace once /proc/PID/ns/net differs from ours.
+        deadline = time.monotonic() + 10
+        while os.readlink(f"/proc/{holder.pid}/ns/net") == os.readlink("/proc/self/ns/net"):
+            if time.monotonic() > deadline:
+                fail(f"no namespace for host {host}")
+            time.sleep(0.01)
+        veth = f"v-{host}"
+        must(["ip", "link", "add", veth, "type", "veth", "peer", "name", "eth0", "netns",
+              str(holder.pid)])
+        must(["ip", "link", "set", veth, "master", "br0", "up"])
+        inside = ["nsenter", "-t", str(holder.pid), "-n"]
+        must(inside + ["ip", "link", "set", "lo", "up"])
+        must(inside + ["ip", "addr", "add", f"{address(host)}/{SUBNET.prefixlen}", "dev", "eth0"])
+        must(inside + ["ip", "link", "set", "eth0", "up"])
+    return holders
+
+
+def in_host(holders, host, args):
+    return ["nsenter", "-t", str(holders[host].pid), "-n"] + args
+
+
+def vendor_sets(vendor):
+    if vendor == "mixed":
+        return ["--set", "transport.vendor=fastdds",
+                "--set", "launch.vendors={cloud-b: cyclonedds, recorder: cyclonedds}"]
+    return ["--set", f"transport.vendor={vendor}"]
+
+
+def main_in_namespace():
+    mode, vendor = CASE.split("-")[1:3]
+    config = os.path.join(SRC, "config", "paper-experiment.yaml")
+    sets = ["--set", "timing.duration=40", "--set", "timing.clock=lockstep",
+            "--set", f"transport.domain_id={DOMAIN}", "--set", f"devices.plant.port={PORT}",
+            "--set", f"devices.sensor_gateway.port={PORT + 1}",
+            "--set", "hosts={cloud-a: ca, cloud-b: cb}",
+            "--set", "transport.network=lan", "--set", "transport.interface=eth0",
+            "--set", "launch.look_for_runs=0"] + vendor_sets(vendor)
+    if mode == "peers":
+        peers = ",".join(address(h) for h in HOSTS)
+        sets += ["--set", f"transport.peers=[{peers}]"]
+    holders = make_hosts()
+    try:
+        seconds = 300  # at most; they are stopped when the launchers are done
+        sniff = [sys.executable, os.path.join(HERE, "sniff.py")]
+        # The bridge's ports, each a host's cable (br0 itself sees only what is
+        # for the bridge), and each host's lo.
+        sniffers = {}
+        for host in HOSTS:
+            sniffers[f"v-{host}"] = subprocess.Popen(sniff + [f"v-{host}", str(seconds)],
+                                                     stdout=subprocess.PIPE, text=True)
+            sniffers[host] = subprocess.Popen(in_host(holders, host, sniff + ["lo", str(seconds)]),
+                                              stdout=subprocess.PIPE, text=True)
+        for name, s in sniffers.items():
+            if s.stdout.readline().strip() != "listening":  # its socket is open
+                fail(f"the capture on {name} did not start")
+        outs = {h: os.path.join(WORK, CASE, h) for h in HOSTS}
+        launchers = {}
+        for host in HOSTS:
+            own = [] if host == "table" else ["--host", host]
+            launchers[host] = subprocess.Popen(
+                in_host(holders, host, [LAUNCH, "launch", config, "--out", outs[host]] + own + sets),
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        texts = {}
+        for host, p in launchers.items():
+            try:
+                texts[host], _ = p.communicate(timeout=300)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                texts[host], _ = p.communicate()
+            print(f"--- {host} (exit {p.returncode})\n{texts[host][-1500:]}", flush=True)
+        bad = {h: p.returncode for h, p in launchers.items() if p.returncode != 0}
+        if bad:
+            fail(f"launchers failed: {bad}")
+        captures = {}
+        for name, s in sniffers.items():
+            s.terminate()
+            out, _ = s.communicate(timeout=30)
+            captures[name] = json.loads(out)["udp"]
+    finally:
+        for h in holders.values():
+            h.kill()
+            h.wait()
+    sim = os.path.join(WORK, CASE, "simulate")
+    p = run([LAUNCH, "simulate", config, "--out", sim] + sets, 300)
+    if p.returncode != 0:
+        fail(f"simulate failed: {p.stderr[-2000:]}")
+    for f in ("trajectory.csv", "summary.json"):
+        if not same_files(os.path.join(outs["table"], f), os.path.join(sim, f)):
+            fail(f"{f} of the run over the LAN differs from smcpc simulate's")
+    print(f"{CASE}: trajectory.csv and summary.json equal simulate's")
+    check_captures(captures, mode)
+
+
+def is_device(sport, dport):
+    """A device frame: to or from the plant's or the sensor gateway's port
+    (the table host's device links are on its loopback, as devices.* say)."""
+    return bool({sport, dport} & {PORT, PORT + 1})
+
+
+def check_captures(captures, mode):
+    """DDS between the three hosts' addresses only (and, multicast, to the
+    group); on each host's lo nothing on 127.0.0.0/8 but device frames."""
+    ours = {address(h) for h in HOSTS}
+    between = set()
+    on_bridge = [c for h in HOSTS for c in captures[f"v-{h}"]]
+    for src, dst, sport, dport, n in on_bridge:
+        multicast = ipaddress.ip_address(dst).is_multicast
+        if src not in ours or (dst not in ours and not multicast):
+            fail(f"on the bridge: {n} datagram(s) {src} -> {dst}, not between the hosts")
+        if multicast and mode == "peers":
+            fail(f"on the bridge: {n} multicast datagram(s) {src} -> {dst} with unicast peers")
+        if not multicast:
+            between.add((src, dst))
+    hosts_heard = {s for s, _ in between} | {d for _, d in between}
+    if hosts_heard != ours:
+        fail(f"on the bridge, unicast traffic only among {sorted(hosts_heard)}")
+    print(f"bridge ports: {sum(c[-1] for c in on_bridge)} datagrams, all among {sorted(ours)}"
+          + (" and the multicast group" if mode == "multicast" else ", no multicast"))
+    for host in HOSTS:
+        dds = [c for c in captures[host] if not is_device(c[2], c[3])]
+        for src, dst, sport, dport, n in dds:
+            if ipaddress.ip_address(src).is_loopback or ipaddress.ip_address(dst).is_loopback:
+                fail(f"on {host}'s lo: {n} datagram(s) {src}:{sport} -> {dst}:{dport}, not a "
+                     "device frame")
+        print(f"{host} lo: {sum(c[-1] for c in dds)} DDS datagrams, none on 127.0.0.0/8 (to its "
+              f"own address: the kernel delivers those through lo), "
+              f"{sum(c[-1] for c in captures[host]) - sum(c[-1] for c in dds)} device frames")
+
+
+if CASE.split("-")[0] != "lan" or len(CASE.split("-")) != 3:
+    fail("unknown case")
+if os.environ.get("SMCPC_E2E_IN_NETNS") != "1":
+    env = dict(os.environ, SMCPC_E2E_IN_NETNS="1")
+    p = subprocess.run(["unshare", "-n", sys.executable] + sys.argv, env=env, timeout=900)
+    sys.exit(p.returncode)
+main_in_namespace()
+print(f"PASS [{CASE}]")
