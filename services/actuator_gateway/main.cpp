@@ -178,10 +178,11 @@ ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunM
     for (const auto& a : agents_) ids.push_back(static_cast<bus::AgentId>(a.agent));
     ideal_.emplace(std::move(ids));
   }
-  // An agent's first command is stamped a_i (computed at step 0).
-  for (const auto& a : agents_) {
-    member.bus().expect_from(bus::Topic::command, a.agent,
-                             scenario.agents.at(a.agent).actuator_delay);
+  // An agent's first command is stamped a_i (computed at step 0); the
+  // partition of a cloud also brings the commands of its other agents.
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
+    member.bus().expect_from(bus::Topic::command, static_cast<bus::AgentId>(i),
+                             scenario.agents[i].actuator_delay);
   }
   // Handlers run on this thread (QueuedBus::drain()).
   member.bus().subscribe(bus::Handler<bus::CommandSample>([this](const bus::CommandSample& c) {

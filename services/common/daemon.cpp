@@ -46,6 +46,7 @@ int run_daemon(RunMember& member, Daemon& daemon, const DaemonArgs& args) {
                 true);
   member.flush();
   daemon.finish(run, clock, args.stats);
+  member.mark_finished();
   return kExitOk;
 }
 

@@ -2,9 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
+#include "command_line.hpp"
 #include "dds_options.hpp"
 #include "smcpc/transport/factory.hpp"
 #include "stop_signal.hpp"
@@ -73,8 +77,35 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
 }
 
 // The participant first: its delivery threads call into the queue.
+//
+// Fast DDS 2.9 can hang while it deletes a writer (its heartbeat thread
+// spins on the history; fixed upstream after 2.9), seen in mixed-vendor runs
+// after every output was written. A process is not to outlive its run for
+// that: a close that takes longer than kCloseLimit is abandoned with a
+// warning, and the process exits at once, with success if it had finished
+// its work (mark_finished()), else with failure.
 RunMember::~RunMember() {
+  constexpr auto kCloseLimit = std::chrono::seconds(2);
+  std::mutex mutex;
+  std::condition_variable closed;
+  bool done = false;
+  std::thread watchdog([&] {
+    std::unique_lock lock(mutex);
+    if (closed.wait_for(lock, kCloseLimit, [&] { return done; })) return;
+    spdlog::warn(
+        "{}: closing the DDS participant took longer than {} s (a known Fast DDS 2.9 "
+        "shutdown hang); leaving without it",
+        self_->id, kCloseLimit.count());
+    spdlog::default_logger()->flush();
+    std::_Exit(finished_ ? kExitOk : kExitFailed);
+  });
   dds_.reset();
+  {
+    const std::lock_guard lock(mutex);
+    done = true;
+  }
+  closed.notify_all();
+  watchdog.join();
 }
 
 bool RunMember::await_peers(const std::function<void()>& idle) {

@@ -79,8 +79,13 @@ class RunMember {
   /// Before leaving: waits (bounded) until every sample written so far is
   /// acknowledged; logs when not.
   void flush();
+  /// The process has done its work and written its outputs (run_daemon
+  /// calls this last): if closing the participant then hangs, the process
+  /// may leave with success (see ~RunMember).
+  void mark_finished() { finished_ = true; }
 
  private:
+  bool finished_ = false;
   const config::Scenario& scenario_;
   runtime::Topology topology_;
   const runtime::ProcessPlan* self_ = nullptr;

@@ -41,3 +41,9 @@ foreach(mode multicast peers)
     math(EXPR _e2e_port "${_e2e_port} + 10")
   endforeach()
 endforeach()
+# nftables in cloud-b's host drops one UDP datagram in five: still equal.
+add_test(NAME e2e_lan-loss-mixed
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lan_test.py
+                 ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/lan-loss-mixed lan-loss-mixed ${_e2e_domain} ${_e2e_port})
+set_tests_properties(e2e_lan-loss-mixed PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")

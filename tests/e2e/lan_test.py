@@ -6,7 +6,8 @@ host, transport.network: lan.
 usage: lan_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE DOMAIN PORT
 
 cases: lan-multicast-VENDOR, lan-peers-VENDOR (VENDOR: fastdds, cyclonedds,
-mixed): the table host runs the plant, the gateways and the recorder; hosts
+mixed), and lan-loss-VENDOR: multicast, with nftables in host cb's namespace
+dropping one UDP datagram in five that reaches it: the table host runs the plant, the gateways and the recorder; hosts
 ca and cb one cloud node each. The trajectory equals `simulate`'s byte for
 byte; a capture on the bridge holds UDP between the three addresses only
 (and, multicast, to the DDS multicast group; with peers no multicast at
@@ -21,6 +22,7 @@ the test is killed. Every wait is bounded.
 import ipaddress
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -86,6 +88,17 @@ def make_hosts():
     return holders
 
 
+def drop_in(holders, host, one_in):
+    """nftables in `host`'s namespace: one UDP datagram in `one_in` that
+    reaches it is dropped (the input hook: silent loss)."""
+    for cmd in (["nft", "add", "table", "inet", "smcpc_loss"],
+                ["nft", "add", "chain", "inet", "smcpc_loss", "in",
+                 "{ type filter hook input priority 0; }"],
+                ["nft", "add", "rule", "inet", "smcpc_loss", "in", "meta", "l4proto", "udp",
+                 "numgen", "random", "mod", str(one_in), "==", "0", "counter", "drop"]):
+        must(in_host(holders, host, cmd))
+
+
 def in_host(holders, host, args):
     return ["nsenter", "-t", str(holders[host].pid), "-n"] + args
 
@@ -111,6 +124,8 @@ def main_in_namespace():
         sets += ["--set", f"transport.peers=[{peers}]"]
     holders = make_hosts()
     try:
+        if mode == "loss":
+            drop_in(holders, "cb", 5)
         seconds = 300  # at most; they are stopped when the launchers are done
         sniff = [sys.executable, os.path.join(HERE, "sniff.py")]
         # The bridge's ports, each a host's cable (br0 itself sees only what is
@@ -142,6 +157,13 @@ def main_in_namespace():
         bad = {h: p.returncode for h, p in launchers.items() if p.returncode != 0}
         if bad:
             fail(f"launchers failed: {bad}")
+        if mode == "loss":
+            dropped = must(in_host(holders, "cb", ["nft", "list", "chain", "inet", "smcpc_loss",
+                                                   "in"])).stdout
+            n = re.search(r"counter packets (\d+)", dropped)
+            print("dropped in cb:", n.group(0) if n else dropped)
+            if not n or int(n.group(1)) < 100:
+                fail(f"the rule in cb dropped too little to mean anything: {dropped}")
         captures = {}
         for name, s in sniffers.items():
             s.terminate()
@@ -186,7 +208,7 @@ def check_captures(captures, mode):
     if hosts_heard != ours:
         fail(f"on the bridge, unicast traffic only among {sorted(hosts_heard)}")
     print(f"bridge ports: {sum(c[-1] for c in on_bridge)} datagrams, all among {sorted(ours)}"
-          + (" and the multicast group" if mode == "multicast" else ", no multicast"))
+          + (", no multicast" if mode == "peers" else " and the multicast group"))
     for host in HOSTS:
         dds = [c for c in captures[host] if not is_device(c[2], c[3])]
         for src, dst, sport, dport, n in dds:
