@@ -100,6 +100,7 @@ void CycloneDdsBus::create_reader() {
   const auto partitions = reader_partitions(t);
   if (!(partitions.size() == 1 && partitions.front().empty())) {
     std::vector<const char*> names;
+    names.reserve(partitions.size());
     for (const auto& partition : partitions) names.push_back(partition.c_str());
     const cyclonedds::QosPtr sq(dds_create_qos());
     dds_qset_partition(sq.get(), static_cast<uint32_t>(names.size()), names.data());
