@@ -514,7 +514,12 @@ TEST_P(DdsContract, TwoRunsOnOneDomainNeverMix) {
   auto* w = dynamic_cast<DdsBus*>(a1.get());
   ASSERT_TRUE(w->wait_for_readers(Topic::pose, 1, kMatchTimeout));
   ASSERT_TRUE(w->wait_for_readers(Topic::command, 1, kMatchTimeout));
+  // Status is volatile: both runs' status writers and the watcher's reader
+  // must know each other before anything is said.
   ASSERT_TRUE(w->wait_for_readers(Topic::status, 1, kMatchTimeout));  // the watcher
+  ASSERT_TRUE(dynamic_cast<DdsBus*>(b.get())->wait_for_readers(Topic::status, 1, kMatchTimeout));
+  ASSERT_TRUE(
+      dynamic_cast<DdsBus*>(watcher.get())->wait_for_writers(Topic::status, 3, kMatchTimeout));
   ASSERT_TRUE(dynamic_cast<DdsBus*>(a2.get())->wait_for_writers(Topic::command, 2, kMatchTimeout));
   ASSERT_TRUE(dynamic_cast<DdsBus*>(b.get())->wait_for_writers(Topic::command, 1, kMatchTimeout));
   for (Step k = 0; k < 3; ++k) {

@@ -123,7 +123,8 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
       throw std::invalid_argument("fastdds: domain_id " + std::to_string(options.domain_id) +
                                   " is outside 0..232");
     }
-    participant_ = fastdds::create_participant(options.domain_id, options.loopback_only, options.lan);
+    participant_ =
+        fastdds::create_participant(options.domain_id, options.loopback_only, options.lan);
     try {
       publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
       subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
