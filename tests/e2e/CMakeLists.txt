@@ -13,37 +13,33 @@ set(_e2e_cases
     impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
     kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed kernel-loss-realtime
     two-runs-fastdds two-runs-cyclonedds)
-foreach(case ${_e2e_cases})
+# One case of `script`: its own DDS domain and UDP ports (the next free).
+function(smcpc_e2e_case script case)
   add_test(NAME e2e_${case}
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/launch_test.py
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script}
                    ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case} ${_e2e_domain} ${_e2e_port})
   set_tests_properties(e2e_${case} PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
+  math(EXPR domain "${_e2e_domain} + 1")
+  math(EXPR port "${_e2e_port} + 10")
+  set(_e2e_domain ${domain} PARENT_SCOPE)
+  set(_e2e_port ${port} PARENT_SCOPE)
+endfunction()
+
+foreach(case ${_e2e_cases})
+  smcpc_e2e_case(launch_test.py ${case})
   if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud|kernel-loss-realtime)$")
     set_tests_properties(e2e_${case} PROPERTIES RUN_SERIAL TRUE)
   endif()
-  math(EXPR _e2e_domain "${_e2e_domain} + 1")
-  math(EXPR _e2e_port "${_e2e_port} + 10")
 endforeach()
 
 # Three hosts on a LAN of their own (lan_test.py): network namespaces joined
 # by a bridge, one launcher per host, transport.network: lan with multicast
-# or with unicast peers, per vendor and mixed.
+# or with unicast peers, per vendor and mixed; and lan-loss-mixed, where
+# nftables in cloud-b's host drops one UDP datagram in five.
 foreach(mode multicast peers)
   foreach(vendor fastdds cyclonedds mixed)
-    set(case lan-${mode}-${vendor})
-    add_test(NAME e2e_${case}
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lan_test.py
-                     ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
-                     ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case} ${_e2e_domain} ${_e2e_port})
-    set_tests_properties(e2e_${case} PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
-    math(EXPR _e2e_domain "${_e2e_domain} + 1")
-    math(EXPR _e2e_port "${_e2e_port} + 10")
+    smcpc_e2e_case(lan_test.py lan-${mode}-${vendor})
   endforeach()
 endforeach()
-# nftables in cloud-b's host drops one UDP datagram in five: still equal.
-add_test(NAME e2e_lan-loss-mixed
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lan_test.py
-                 ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/work/lan-loss-mixed lan-loss-mixed ${_e2e_domain} ${_e2e_port})
-set_tests_properties(e2e_lan-loss-mixed PROPERTIES LABELS e2e TIMEOUT 600 ENVIRONMENT "${_e2e_env}")
+smcpc_e2e_case(lan_test.py lan-loss-mixed)
