@@ -120,12 +120,25 @@ int max_resends(const config::Scenario& scenario) {
 void settle_link(devices::FrameLink& link, bool lockstep) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   link.pump(std::chrono::nanoseconds::zero());
-  while (lockstep && link.outstanding() > 0 && std::chrono::steady_clock::now() < end) {
+  if (!lockstep) return;
+  while (link.outstanding() > 0 && std::chrono::steady_clock::now() < end) {
     link.pump(std::chrono::milliseconds(5));
   }
-  if (lockstep && link.outstanding() > 0) {
+  if (link.outstanding() > 0) {
     spdlog::warn("link {}: {} frame(s) still unacknowledged 5 s after the last step",
                  devices::to_string(link.local_endpoint()), link.outstanding());
+    return;
+  }
+  if (stop_requested()) return;  // told to stop: leave now
+  // Ten resend periods without a datagram: a peer still resending because
+  // our ack was lost has been heard from and answered by then (unless the
+  // network dropped ten in a row). 50 ms at least, 1 s at most.
+  const auto quiet = std::clamp<std::chrono::nanoseconds>(
+      10 * link.resend_timeout(), std::chrono::milliseconds(50), std::chrono::seconds(1));
+  const std::size_t heard = link.linger(quiet, end - std::chrono::steady_clock::now());
+  if (heard > 0) {
+    spdlog::info("link {}: {} datagram(s) taken while lingering after the last step",
+                 devices::to_string(link.local_endpoint()), heard);
   }
 }
 

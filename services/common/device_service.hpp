@@ -94,8 +94,10 @@ class StepClock {
 int max_resends(const config::Scenario& scenario);
 
 /// Before a process leaves: in lockstep, pumps the link until every frame it
-/// sent is acknowledged (at most 5 s; a warning names what is left), so that
-/// the last step reaches its receiver; in realtime takes what is queued.
+/// sent is acknowledged (a warning names what is left), so that the last
+/// step reaches its receiver, then lingers (FrameLink::linger) until the
+/// peer is quiet for ten resend timeouts, so that a peer whose ack was lost
+/// gets it; 5 s at most in all. In realtime takes what is queued.
 void settle_link(devices::FrameLink& link, bool lockstep);
 
 /// Writes the link's counters as the "udp", "drops", "drops_total" and

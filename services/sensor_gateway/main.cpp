@@ -70,6 +70,9 @@ class SensorGateway final : public service::Daemon {
     link_.pump(std::chrono::milliseconds(0));
     published_ += static_cast<long>(gateway_.publish(k));
   }
+  // The plant resends a pose frame whose ack was lost; answer it before
+  // leaving (the plant gives up on it after a second, but only then).
+  void before_stop(bool lockstep) override { service::settle_link(link_, lockstep); }
   void finish(const service::StepsRun& run, const service::StepClock& clock,
               const std::optional<std::string>& stats) override;
 

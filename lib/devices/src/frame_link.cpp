@@ -149,4 +149,17 @@ std::size_t FrameLink::pump(std::chrono::nanoseconds wait) {
   return received;
 }
 
+std::size_t FrameLink::linger(std::chrono::nanoseconds quiet, std::chrono::nanoseconds bound) {
+  const auto end = Clock::now() + std::max(bound, std::chrono::nanoseconds::zero());
+  auto last_heard = Clock::now();
+  std::size_t received = 0;
+  for (auto now = Clock::now(); now < end && now - last_heard < quiet; now = Clock::now()) {
+    const auto left = std::min(end - now, quiet - (now - last_heard));
+    const std::size_t n = pump(std::chrono::duration_cast<std::chrono::nanoseconds>(left));
+    if (n > 0) last_heard = Clock::now();
+    received += n;
+  }
+  return received;
+}
+
 }  // namespace smcpc::devices

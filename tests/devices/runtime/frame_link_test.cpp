@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <vector>
 
 #include "smcpc/devices/frame_link.hpp"
@@ -220,6 +222,56 @@ TEST(FrameLink, GarbageIsCountedAndNeverApplied) {
   EXPECT_EQ(p.b.receiver().count(RejectReason::bad_checksum), 1u);
   EXPECT_EQ(p.b.receiver().count(RejectReason::unknown_agent), 1u);
   EXPECT_EQ(p.b.acks_sent(), 0u);
+}
+
+// The end of a lockstep run: the receiver took the last frame, its ack was
+// lost, and the sender resends. A receiver that stopped pumping at once
+// would leave the sender waiting; one that lingers answers the resend.
+TEST(FrameLink, LingerAnswersTheResendOfAFrameWhoseAckWasLost) {
+  Pair p(3ms, 1000);
+  int acks = 0;
+  p.b.set_loss([&](std::span<const std::uint8_t>) { return acks++ < 2; });
+  ASSERT_TRUE(p.a.send(valve(0, 9), p.b.local_endpoint()));
+  for (int i = 0; i < 1000 && p.applied.empty(); ++i) p.b.pump(2ms);
+  ASSERT_EQ(p.applied.size(), 1u);
+  // Without b: a keeps resending into nothing.
+  for (int i = 0; i < 10; ++i) p.a.pump(3ms);
+  ASSERT_EQ(p.a.outstanding(), 1u) << "b's first ack was dropped, so a must still wait";
+
+  // a pumps in its own thread (each link is used by one thread only).
+  std::thread sender([&] {
+    const auto deadline = Clock::now() + 5s;
+    while (p.a.outstanding() > 0 && Clock::now() < deadline) p.a.pump(1ms);
+  });
+  const std::size_t heard = p.b.linger(50ms, 5s);
+  sender.join();
+  EXPECT_EQ(p.a.outstanding(), 0u) << "a lingering b acknowledges the resend";
+  EXPECT_GE(heard, 1u);
+  EXPECT_EQ(p.applied.size(), 1u) << "the resend is answered, not applied again";
+  EXPECT_GE(p.b.receiver().count(RejectReason::duplicate), 1u);
+  EXPECT_GE(p.b.acks_sent(), 3u);
+}
+
+// A peer that never stops (every ack lost, resends without end): linger
+// ends at its bound, having heard it all along.
+TEST(FrameLink, LingerEndsAtItsBoundWhenThePeerNeverFallsQuiet) {
+  Pair p(2ms, 100000);
+  p.b.set_loss([](std::span<const std::uint8_t>) { return true; });
+  ASSERT_TRUE(p.a.send(valve(1, 3), p.b.local_endpoint()));
+  std::atomic<bool> done{false};
+  std::thread sender([&] {
+    const auto deadline = Clock::now() + 10s;
+    while (!done && Clock::now() < deadline) p.a.pump(1ms);
+  });
+  const std::size_t heard = p.b.linger(100ms, 300ms);
+  done = true;
+  sender.join();
+  EXPECT_GE(heard, 2u) << "the resends kept coming, so linger kept listening";
+  EXPECT_EQ(p.a.outstanding(), 1u);
+  // And once nobody talks (what a sent before it stopped drained first),
+  // linger hears nothing and returns.
+  p.b.linger(20ms, 5s);
+  EXPECT_EQ(p.b.linger(20ms, 5s), 0u);
 }
 
 TEST(FrameLink, RejectsAnAckAsATakenType) {

@@ -79,6 +79,16 @@ class FrameLink {
   /// Frames sent and not yet acked.
   std::size_t outstanding() const noexcept { return sender_.outstanding(); }
 
+  /// An end's last act before it closes (TCP's TIME-WAIT, in spirit): keeps
+  /// pumping, so a peer whose ack was lost gets one for its resend, until no
+  /// datagram came for `quiet` or `bound` passed. Without it, the peer of an
+  /// end that left at once resends its last frame into nothing and waits for
+  /// an ack that never comes. Returns the datagrams received meanwhile.
+  std::size_t linger(std::chrono::nanoseconds quiet, std::chrono::nanoseconds bound);
+
+  /// The link's resend timeout (FrameLinkOptions::resend_timeout).
+  std::chrono::nanoseconds resend_timeout() const noexcept { return options_.resend_timeout; }
+
   /// Test hook, a lossy network: called with every datagram about to leave
   /// (new frames, resends and acks); returning true drops it unsent.
   void set_loss(std::function<bool(std::span<const std::uint8_t>)> loss) {
