@@ -7,9 +7,11 @@ usage: lan_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE DOMAIN PORT
 
 cases: lan-multicast-VENDOR, lan-peers-VENDOR (VENDOR: fastdds, cyclonedds,
 mixed), and lan-loss-VENDOR: multicast, with nftables in host cb's namespace
-dropping one UDP datagram in five that reaches it: the table host runs the plant, the gateways and the recorder; hosts
-ca and cb one cloud node each. The trajectory equals `simulate`'s byte for
-byte; a capture on the bridge holds UDP between the three addresses only
+dropping one UDP datagram in five that reaches it. The table host runs the
+plant, the gateways and the recorder; hosts ca and cb one cloud node each.
+In lockstep the trajectory equals `simulate`'s byte for byte; lan-loss-realtime
+(Cyclone DDS, 60 s of wall time) completes and its formation settles within
+5 cm; a capture on the bridge holds UDP between the three addresses only
 (and, multicast, to the DDS multicast group; with peers no multicast at
 all); a capture on each host's lo holds no 127.0.0.0/8 traffic.
 
@@ -112,13 +114,16 @@ def vendor_sets(vendor):
 
 def main_in_namespace():
     mode, vendor = CASE.split("-")[1:3]
+    realtime = vendor == "realtime"
     config = os.path.join(SRC, "config", "paper-experiment.yaml")
-    sets = ["--set", "timing.duration=40", "--set", "timing.clock=lockstep",
+    # Realtime runs 60 s of wall time: long enough for the formation to settle.
+    sets = ["--set", f"timing.duration={60 if realtime else 40}",
+            "--set", f"timing.clock={'realtime' if realtime else 'lockstep'}",
             "--set", f"transport.domain_id={DOMAIN}", "--set", f"devices.plant.port={PORT}",
             "--set", f"devices.sensor_gateway.port={PORT + 1}",
             "--set", "hosts={cloud-a: ca, cloud-b: cb}",
             "--set", "transport.network=lan", "--set", "transport.interface=eth0",
-            "--set", "launch.look_for_runs=0"] + vendor_sets(vendor)
+            "--set", "launch.look_for_runs=0"] + vendor_sets("cyclonedds" if realtime else vendor)
     if mode == "peers":
         peers = ",".join(address(h) for h in HOSTS)
         sets += ["--set", f"transport.peers=[{peers}]"]
@@ -173,6 +178,13 @@ def main_in_namespace():
         for h in holders.values():
             h.kill()
             h.wait()
+    if realtime:
+        # Nothing resends in realtime: what cb loses is missing, and its
+        # controller runs on what arrives. The run must complete (above) and
+        # the formation settle.
+        check_formation_settles(outs["table"], 0.05)
+        check_captures(captures, mode)
+        return
     sim = os.path.join(WORK, CASE, "simulate")
     p = run([LAUNCH, "simulate", config, "--out", sim] + sets, 300)
     if p.returncode != 0:
@@ -182,6 +194,17 @@ def main_in_namespace():
             fail(f"{f} of the run over the LAN differs from smcpc simulate's")
     print(f"{CASE}: trajectory.csv and summary.json equal simulate's")
     check_captures(captures, mode)
+
+
+def check_formation_settles(out, band):
+    with open(os.path.join(out, "summary.json")) as f:
+        formation = json.load(f)["formation"]
+    print("formation:", formation)
+    for axis in ("x", "y"):
+        steady = formation[axis]["steady_state_error"]
+        if steady is None or steady > band:
+            fail(f"formation {axis}: steady-state error {steady} m, above {band} m")
+    print(f"the formation settled within {band} m")
 
 
 def is_device(sport, dport):
