@@ -37,12 +37,16 @@ endforeach()
 # by a bridge, one launcher per host, transport.network: lan with multicast
 # or with unicast peers, per vendor and mixed; and lan-loss-mixed and
 # lan-loss-realtime, where nftables in cloud-b's host drops one UDP datagram
-# in five (realtime runs alone: a loaded machine makes its own misses).
+# in five (realtime runs alone: a loaded machine makes its own misses); and
+# lan-deploy-*, where each host runs its deploy/ units instead of a launcher.
 foreach(mode multicast peers)
   foreach(vendor fastdds cyclonedds mixed)
     smcpc_e2e_case(lan_test.py lan-${mode}-${vendor})
   endforeach()
 endforeach()
 smcpc_e2e_case(lan_test.py lan-loss-mixed)
+foreach(vendor fastdds cyclonedds)
+  smcpc_e2e_case(lan_test.py lan-deploy-${vendor})
+endforeach()
 smcpc_e2e_case(lan_test.py lan-loss-realtime)
 set_tests_properties(e2e_lan-loss-realtime PROPERTIES RUN_SERIAL TRUE)

@@ -6,7 +6,9 @@ host, transport.network: lan.
 usage: lan_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE DOMAIN PORT
 
 cases: lan-multicast-VENDOR, lan-peers-VENDOR (VENDOR: fastdds, cyclonedds,
-mixed), and lan-loss-VENDOR: multicast, with nftables in host cb's namespace
+mixed); lan-deploy-VENDOR (fastdds, cyclonedds), multicast, where each host
+runs the ExecStart lines of the deploy/ units it enables (docs/deployment.md)
+with its shipped env file instead of `smcpc launch`; and lan-loss-VENDOR: multicast, with nftables in host cb's namespace
 dropping one UDP datagram in five that reaches it. The table host runs the
 plant, the gateways and the recorder; hosts ca and cb one cloud node each.
 In lockstep the trajectory equals `simulate`'s byte for byte; lan-loss-realtime
@@ -105,11 +107,134 @@ def in_host(holders, host, args):
     return ["nsenter", "-t", str(holders[host].pid), "-n"] + args
 
 
+# lan-deploy-*: the units each host enables, as docs/deployment.md says.
+DEPLOY_UNITS = {
+    "table": ["smcpc-plant.service", "smcpc-sensor-gateway.service",
+              "smcpc-actuator-gateway@abs1.service", "smcpc-actuator-gateway@abs2.service",
+              "smcpc-actuator-gateway@abs3.service", "smcpc-recorder.service"],
+    "ca": ["smcpc-cloud-node@cloud-a.service"],
+    "cb": ["smcpc-cloud-node@cloud-b.service"],
+}
+
+
+def read_env_file(path):
+    """KEY=VALUE lines of a systemd EnvironmentFile (no quoting is used)."""
+    env = {}
+    for line in open(path):
+        line = line.strip()
+        if line and not line.startswith("#") and "=" in line:
+            key, value = line.split("=", 1)
+            env[key] = value
+    return env
+
+
+def unit_command(unit, env, state):
+    """What systemd runs for `unit` (deploy/systemd): %i is the instance,
+    ${VAR} one word, $VAR split on white space; the binaries from BIN
+    instead of /usr/local/bin and `state` instead of /var/lib/smcpc (the
+    StateDirectory)."""
+    template = re.sub(r"@[^.]+\.service$", "@.service", unit)
+    instance = unit[unit.index("@") + 1:-len(".service")] if "@" in unit else ""
+    path = os.path.join(SRC, "deploy", "systemd", template)
+    line = [l for l in open(path) if l.startswith("ExecStart=")][0][len("ExecStart="):]
+    words = []
+    for w in line.replace("%i", instance).split():
+        m = re.fullmatch(r"\$\{(\w+)\}", w)
+        if m:
+            words.append(env[m.group(1)])
+        elif w.startswith("$"):
+            words += env[w[1:]].split()
+        else:
+            words.append(w.replace("/var/lib/smcpc", state))
+    words[0] = os.path.join(BIN, os.path.basename(words[0]))
+    return words
+
+
+def start_units(holders, host, sets, state):
+    """Starts the units of `host` (DEPLOY_UNITS) in its namespace with its
+    shipped env file, SMCPC_ARGS extended by `sets`; {unit: (Popen, log path)}."""
+    shipped = "table-host.env" if host == "table" else "cloud-host.env"
+    env = read_env_file(os.path.join(SRC, "deploy", "hosts", shipped))
+    env["SMCPC_CONFIG"] = os.path.join(SRC, "config", "paper-experiment.yaml")
+    env["SMCPC_ARGS"] = " ".join([env.get("SMCPC_ARGS", "")] + sets)
+    os.makedirs(state, exist_ok=True)
+    started = {}
+    for unit in DEPLOY_UNITS[host]:
+        log = os.path.join(state, unit + ".log")
+        with open(log, "w") as f:
+            started[unit] = (subprocess.Popen(in_host(holders, host,
+                                                      unit_command(unit, env, state)),
+                                              stdout=f, stderr=subprocess.STDOUT), log)
+    return started
+
+
+def wait_units(started, seconds):
+    """Every unit's exit code (None: killed after `seconds`), logs printed on failure."""
+    deadline = time.monotonic() + seconds
+    codes = {}
+    for unit, (p, log) in started.items():
+        try:
+            codes[unit] = p.wait(timeout=max(1, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+            codes[unit] = None
+        if codes[unit] != 0:
+            print(f"--- {unit} (exit {codes[unit]})\n{open(log).read()[-1500:]}", flush=True)
+    return codes
+
+
 def vendor_sets(vendor):
     if vendor == "mixed":
         return ["--set", "transport.vendor=fastdds",
                 "--set", "launch.vendors={cloud-b: cyclonedds, recorder: cyclonedds}"]
     return ["--set", f"transport.vendor={vendor}"]
+
+
+def run_launchers(holders, outs, config, sets):
+    """One `smcpc launch --host H` per host, all at once; fails unless every one succeeds."""
+    launchers = {}
+    for host in HOSTS:
+        own = [] if host == "table" else ["--host", host]
+        launchers[host] = subprocess.Popen(
+            in_host(holders, host, [LAUNCH, "launch", config, "--out", outs[host]] + own + sets),
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    for host, p in launchers.items():
+        try:
+            text, _ = p.communicate(timeout=300)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            text, _ = p.communicate()
+        print(f"--- {host} (exit {p.returncode})\n{text[-1500:]}", flush=True)
+    bad = {h: p.returncode for h, p in launchers.items() if p.returncode != 0}
+    if bad:
+        fail(f"launchers failed: {bad}")
+
+
+def run_units(holders, outs, sets):
+    """deploy/ as a user installs it, without systemd: each host runs its
+    units' ExecStart with its shipped env file (SMCPC_ARGS extended by the
+    test's keys, none with a space: systemd splits them). The recorder's
+    results land where its unit says, /var/lib/smcpc/run, here
+    outs["table"]/run; they are moved up to outs["table"] for the comparison."""
+    if sets[::2] != ["--set"] * (len(sets) // 2):
+        fail(f"expected --set pairs only: {sets}")
+    # hosts: and launch.* are the launcher's; the run's identity is the
+    # deployment's to give (deploy/README.md).
+    keys = [k for k in sets[1::2] if not k.startswith(("hosts=", "launch."))]
+    daemon_sets = [w for k in keys + ["transport.run_id=deploy-test"] for w in ("--set", k)]
+    if any(" " in w for w in daemon_sets):
+        fail(f"a key with a space cannot pass through SMCPC_ARGS: {daemon_sets}")
+    started = {h: start_units(holders, h, daemon_sets, outs[h]) for h in HOSTS}
+    codes = {}
+    for h in HOSTS:
+        codes.update(wait_units(started[h], 300))
+    print("units:", codes, flush=True)
+    bad = {u: c for u, c in codes.items() if c != 0}
+    if bad:
+        fail(f"units failed: {bad}")
+    for f in ("trajectory.csv", "summary.json"):
+        os.replace(os.path.join(outs["table"], "run", f), os.path.join(outs["table"], f))
 
 
 def main_in_namespace():
@@ -145,23 +270,10 @@ def main_in_namespace():
             if s.stdout.readline().strip() != "listening":  # its socket is open
                 fail(f"the capture on {name} did not start")
         outs = {h: os.path.join(WORK, CASE, h) for h in HOSTS}
-        launchers = {}
-        for host in HOSTS:
-            own = [] if host == "table" else ["--host", host]
-            launchers[host] = subprocess.Popen(
-                in_host(holders, host, [LAUNCH, "launch", config, "--out", outs[host]] + own + sets),
-                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        texts = {}
-        for host, p in launchers.items():
-            try:
-                texts[host], _ = p.communicate(timeout=300)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                texts[host], _ = p.communicate()
-            print(f"--- {host} (exit {p.returncode})\n{texts[host][-1500:]}", flush=True)
-        bad = {h: p.returncode for h, p in launchers.items() if p.returncode != 0}
-        if bad:
-            fail(f"launchers failed: {bad}")
+        if mode == "deploy":
+            run_units(holders, outs, sets)
+        else:
+            run_launchers(holders, outs, config, sets)
         if mode == "loss":
             dropped = must(in_host(holders, "cb", ["nft", "list", "chain", "inet", "smcpc_loss",
                                                    "in"])).stdout
