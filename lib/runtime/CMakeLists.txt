@@ -7,6 +7,7 @@ add_library(smcpc_runtime STATIC
   src/actuator_component.cpp
   src/actuator_gateway_core.cpp
   src/agent_plan.cpp
+  src/clock_offset.cpp
   src/command_hold.cpp
   src/command_links.cpp
   src/controller_component.cpp

@@ -269,6 +269,7 @@ void ActuatorGateway::finish(const service::StepsRun& run, const service::StepCl
   service::write_stats(stats, kProgram, run.ran, run.reason, *link_,
                        [&](runtime::JsonWriter& json) {
                          clock.write_json(json);
+                         member_.write_clock_json(json);
                          json.key("agents").begin_object();
                          for (const auto& a : agents_) write_agent(json, a);
                          json.end_object();
@@ -295,7 +296,8 @@ int run(const service::DaemonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return service::daemon_main(
-      argc, argv, kProgram, kDescription,
-      {"--set", "--agent", "--gateway", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
+  return service::daemon_main(argc, argv, kProgram, kDescription,
+                              {"--set", "--agent", "--gateway", "--stats", "--seconds", "--epoch",
+                               "--await-peers", "--clock-skew"},
+                              run);
 }

@@ -191,6 +191,7 @@ void CloudNode::finish(const service::StepsRun& run, const service::StepClock& c
   service::write_json_stats(*stats, kProgram, run.ran, run.reason, [&](runtime::JsonWriter& json) {
     json.field("vendor", member_.vendor());
     clock.write_json(json);
+    member_.write_clock_json(json);
     json.field("late_samples", latency_.late());
     latency_.write(json);
     json.field("dropped_samples", static_cast<long>(member_.dds().drops().total()));
@@ -227,5 +228,5 @@ int run(const service::DaemonArgs& args) {
 int main(int argc, char** argv) {
   return service::daemon_main(
       argc, argv, kProgram, kDescription,
-      {"--node", "--set", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
+      {"--node", "--set", "--stats", "--seconds", "--epoch", "--await-peers", "--clock-skew"}, run);
 }

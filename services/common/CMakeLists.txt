@@ -1,7 +1,7 @@
 # What every executable under services/ shares: command lines (CLI11),
 # daemon arguments, stop signals, loading the scenario with diagnostics.
 add_library(smcpc_service STATIC command_line.cpp daemon_args.cpp scenario_loading.cpp
-                                 stop_signal.cpp)
+                                 stop_signal.cpp wall_clock.cpp)
 target_include_directories(smcpc_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smcpc_service PUBLIC smcpc_config CLI11::CLI11 PRIVATE spdlog::spdlog smcpc_warnings)
 target_compile_definitions(smcpc_service PRIVATE SMCPC_VERSION="${PROJECT_VERSION}")

@@ -32,6 +32,11 @@ int run_daemon(RunMember& member, Daemon& daemon, const DaemonArgs& args) {
     daemon.step(k);
     ++run.ran;
     run.last = k;
+    // What the components did not take (the plant and the sensor gateway
+    // read no topic; the statuses of the others reach every process): taken
+    // here, so nothing piles up in the queue and the clock-offset estimate
+    // hears every status.
+    member.bus().drain();
     member.set_deadline_misses(clock.deadline_misses());
     member.report(daemon.done_after(k), bus::StatusSample::State::running);
     // Realtime, the clock bounds the run by --seconds; lockstep, this does.

@@ -6,6 +6,7 @@
 
 #include "command_line.hpp"
 #include "stop_signal.hpp"
+#include "wall_clock.hpp"
 
 namespace smcpc::service {
 
@@ -67,6 +68,14 @@ void declare(CLI::App& app, DaemonArgs& a, const std::vector<std::string>& allow
         ->check(seconds_up_to(4e9))  // before the year 2096
         ->type_name("E");
   }
+  if (takes("--clock-skew")) {
+    app.add_option_function<double>(
+           "--clock-skew", into(a.clock_skew),
+           "pretend this host's wall clock is S seconds ahead (negative: behind), to rehearse a "
+           "deployment whose clocks are not in sync")
+        ->check(CLI::Range(-3600.0, 3600.0))
+        ->type_name("S");
+  }
   if (takes("--await-peers")) {
     app.add_flag("--await-peers", a.await_peers,
                  "realtime: wait until every peer of the run has matched before step 0, then take "
@@ -103,6 +112,7 @@ int daemon_main(int argc, char** argv, const char* program, const char* descript
     const auto parsed = parse_daemon_args(argc, argv, program, description, allowed);
     if (parsed.exit_code >= 0) return parsed.exit_code;
     apply_log_options(parsed.log, program);
+    if (parsed.args.clock_skew) set_clock_skew(*parsed.args.clock_skew);
     install_stop_handlers();
     return run(parsed.args);
   } catch (const std::exception& e) {

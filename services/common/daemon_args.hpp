@@ -28,6 +28,10 @@ struct DaemonArgs {
   /// --await-peers: in realtime too, wait until every peer of the run has
   /// matched before step 0 (lockstep always does), then agree on the epoch.
   bool await_peers = false;
+  /// --clock-skew S: this process's wall clock reads S seconds ahead
+  /// (negative: behind), as on a host whose clock is off: for rehearsing a
+  /// badly synchronised deployment (wall_clock.hpp).
+  std::optional<double> clock_skew;
 };
 
 /// The arguments, or the exit code to return now: 0 after printing --help or

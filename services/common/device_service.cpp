@@ -14,6 +14,7 @@
 
 #include "smcpc/devices/frame_receiver.hpp"
 #include "stop_signal.hpp"
+#include "wall_clock.hpp"
 
 namespace smcpc::service {
 
@@ -24,8 +25,7 @@ namespace {
 StepClock::Clock::time_point steady_epoch(std::optional<double> epoch_s) {
   const auto now = StepClock::Clock::now();
   if (!epoch_s) return now;
-  const double wall_now =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double wall_now = wall_clock_s();
   return now + std::chrono::duration_cast<StepClock::Clock::duration>(
                    std::chrono::duration<double>(*epoch_s - wall_now));
 }
@@ -38,9 +38,7 @@ StepClock::StepClock(double period_s, double offset_fraction, std::optional<doub
       base_(steady_epoch(epoch_s)),
       epoch_(base_ + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(period_s * offset_fraction))) {
-  unix_at_base_s_ =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() +
-      std::chrono::duration<double>(base_ - Clock::now()).count();
+  unix_at_base_s_ = wall_clock_s() + std::chrono::duration<double>(base_ - Clock::now()).count();
   if (run_for_s) {
     end_ = Clock::now() +
            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*run_for_s));

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
@@ -12,6 +14,7 @@
 #include "dds_options.hpp"
 #include "smcpc/transport/factory.hpp"
 #include "stop_signal.hpp"
+#include "wall_clock.hpp"
 
 namespace smcpc::service {
 namespace {
@@ -70,10 +73,71 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
   queued_ = std::make_unique<runtime::QueuedBus>(*dds_, scenario.agents.size());
   status_.process = self_->id;
   status_.run = scenario.transport.run_id;
-  queued_->subscribe(bus::Handler<bus::StatusSample>([this](const bus::StatusSample& s) {
-    if (s.state != bus::StatusSample::State::starting) ready_.insert(s.process);
-    if (s.epoch_s > 0.0) epoch_seen_ = s.epoch_s;
-  }));
+  for (const auto& p : topology_.processes) {
+    if (p.kind == runtime::ProcessKind::plant) reference_ = p.id;
+  }
+  queued_->subscribe(
+      bus::Handler<bus::StatusSample>([this](const bus::StatusSample& s) { on_status(s); }));
+}
+
+void RunMember::on_status(const bus::StatusSample& s) {
+  if (s.state != bus::StatusSample::State::starting) ready_.insert(s.process);
+  if (s.epoch_s > 0.0) epoch_seen_ = s.epoch_s;
+  if (s.process == self_->id || s.sent_s <= 0.0) return;
+  // When it arrived (the middleware's thread stamped it), on this wall clock.
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - queued_->arrival_time())
+          .count();
+  heard_.add(s.process, wall_clock_s() - waited - s.sent_s);
+  if (s.process != reference_) return;
+  const auto from_plant = heard_.smallest(reference_);
+  const auto at_plant = runtime::reading_of(s.clock_readings, self_->id);
+  if (from_plant && at_plant) note_offset(runtime::estimate_offset(*from_plant, *at_plant));
+}
+
+void RunMember::note_offset(runtime::ClockOffset e) {
+  offset_ = e;
+  ++offset_estimates_;
+  max_abs_offset_s_ = std::max(max_abs_offset_s_, std::abs(e.offset_s));
+  status_.clock_offset_s = e.offset_s;
+  status_.clock_offset_error_s = e.error_s;
+  // Only realtime steps by the wall clock; lockstep does not care.
+  if (scenario_.timing.clock != config::Clock::realtime) return;
+  const double limit = scenario_.timing.sample_time / 10.0;
+  // Only an offset that is above the limit even at the near end of its
+  // bound: the first estimates of a run, from one reading each way taken
+  // while the processes start, can be tens of ms out (and say so).
+  if (!offset_warned_ && std::abs(e.offset_s) - e.error_s > limit) {
+    offset_warned_ = true;
+    spdlog::warn(
+        "{}: the clock of host '{}' is {:+.1f} ms off the plant's ({:.1f} ms), more than T/10 = "
+        "{:.1f} ms: its realtime steps are that far from the others'; synchronise the hosts' "
+        "clocks (chrony or PTP, docs/deployment.md)",
+        self_->id, self_->host, e.offset_s * 1e3, e.error_s * 1e3, limit * 1e3);
+  } else if (offset_warned_ && std::abs(e.offset_s) < limit / 2.0) {
+    offset_warned_ = false;
+    spdlog::info("{}: the clock of host '{}' is back within {:.1f} ms of the plant's ({:+.1f} ms)",
+                 self_->id, self_->host, limit / 2.0 * 1e3, e.offset_s * 1e3);
+  }
+}
+
+void RunMember::write_clock_json(runtime::JsonWriter& json) const {
+  json.key("clock").begin_object();
+  json.field("reference", reference_);
+  json.field("skew_s", clock_skew());
+  if (self_->id == reference_) {
+    json.field("is_reference", true);
+    json.field("processes_heard",
+               static_cast<long>(heard_.readings(bus::StatusSample::kMaxClockReadings).size()));
+  } else if (offset_) {
+    json.field("offset_ms", offset_->offset_s * 1e3);
+    json.field("error_ms", offset_->error_s * 1e3);
+    json.field("max_abs_offset_ms", max_abs_offset_s_ * 1e3);
+  } else {
+    json.key("offset_ms").null();
+  }
+  json.field("estimates", offset_estimates_);
+  json.end_object();
 }
 
 // The participant first: its delivery threads call into the queue.
@@ -204,8 +268,7 @@ std::optional<double> RunMember::agree_epoch(std::optional<double> given,
   if (given) {
     status_.epoch_s = *given;
   } else if (self_->kind == runtime::ProcessKind::plant) {
-    const double now =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double now = wall_clock_s();
     status_.epoch_s = epoch_seen_ > 0.0 ? epoch_seen_ : now + 0.5 + scenario_.timing.sample_time;
     spdlog::info("{}: {} the run's epoch {:.6f} ({:.3f} s from now)", self_->id,
                  epoch_seen_ > 0.0 ? "keeps" : "chose", status_.epoch_s, status_.epoch_s - now);
@@ -246,6 +309,10 @@ void RunMember::report(bus::Step step, bus::StatusSample::State state, bool forc
   status_.step = step;
   status_.state = state;
   status_.dropped_samples = dds_->drops().total();
+  if (self_->id == reference_) {
+    status_.clock_readings = heard_.readings(bus::StatusSample::kMaxClockReadings);
+  }
+  status_.sent_s = wall_clock_s();
   dds_->publish(status_);
 }
 

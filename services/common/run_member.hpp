@@ -23,6 +23,8 @@
 #include <string>
 
 #include "smcpc/config/scenario.hpp"
+#include "smcpc/runtime/clock_offset.hpp"
+#include "smcpc/runtime/json_writer.hpp"
 #include "smcpc/runtime/queued_bus.hpp"
 #include "smcpc/runtime/topology.hpp"
 #include "smcpc/transport/dds_bus.hpp"
@@ -76,6 +78,14 @@ class RunMember {
   void count_late_sample() { ++status_.late_samples; }
   void set_latency(double seconds) { status_.latency_s = seconds; }
 
+  /// The clock-offset estimate (runtime/clock_offset.hpp): this process's
+  /// wall clock minus the plant's, once both halves are in. The plant is the
+  /// reference (none when the topology has no plant).
+  std::optional<runtime::ClockOffset> clock_offset() const { return offset_; }
+  /// The "clock" object of --stats: the reference, the newest estimate, its
+  /// bound, the largest |offset| seen and how many estimates there were.
+  void write_clock_json(runtime::JsonWriter& json) const;
+
   /// Before leaving: waits (bounded) until every sample written so far is
   /// acknowledged; logs when not.
   void flush();
@@ -97,6 +107,15 @@ class RunMember {
   std::set<std::string> ready_;  // processes that passed phase 1 (status seen)
   double epoch_seen_ = 0.0;      // the epoch some status carried, 0 before any
   std::optional<double> epoch_;  // start()'s
+  // The clock offset to the plant's (clock_offset.hpp).
+  std::string reference_;          // the plant's id; empty: none
+  runtime::OneWayReadings heard_;  // one-way readings of every status sender
+  std::optional<runtime::ClockOffset> offset_;
+  long offset_estimates_ = 0;
+  double max_abs_offset_s_ = 0.0;
+  bool offset_warned_ = false;  // above T/10 and not yet back below T/20
+  void on_status(const bus::StatusSample& s);
+  void note_offset(runtime::ClockOffset e);
 
   // Realtime, after await_peers(): the run's epoch (step 0) [s since
   // 1970]. `given` (--epoch) when set; else the plant chooses it 0.5 s + T

@@ -95,6 +95,11 @@ ChildSpec child_spec(const config::Scenario& scenario, const runtime::ProcessPla
     spec.argv.insert(spec.argv.end(), {"--stats", stats.string()});
   }
   if (scenario.timing.clock == config::Clock::realtime) spec.argv.push_back("--await-peers");
+  if (request.clock_skew) {
+    char skew[32];
+    std::snprintf(skew, sizeof skew, "%.17g", *request.clock_skew);
+    spec.argv.insert(spec.argv.end(), {"--clock-skew", skew});
+  }
   spec.restart = restart_policy(scenario, p.kind);
   spec.stop_order = p.stop_order;
   return spec;

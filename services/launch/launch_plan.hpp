@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,7 @@ struct LaunchRequest {
   std::string config;                  ///< the scenario file, as the children read it
   std::vector<std::string> overrides;  ///< --set key=value, passed on in order
   std::filesystem::path out;           ///< the run's output directory
+  std::optional<double> clock_skew{};  ///< --clock-skew S, passed to every child
 };
 
 /// The run's identity (transport.run_id) when the scenario gives none: the

@@ -273,6 +273,7 @@ void Plant<Model>::finish(const service::StepsRun& run, const service::StepClock
   service::write_stats(
       stats, kProgram, advanced_, run.reason, link_, [&](runtime::JsonWriter& json) {
         clock.write_json(json);
+        member_.write_clock_json(json);
         // Periods without a valve frame: that ABS's valves stayed closed (a
         // gateway down, frames lost).
         json.key("missing_steps").begin_object();
@@ -307,6 +308,7 @@ int run(const service::DaemonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return service::daemon_main(argc, argv, kProgram, kDescription,
-                              {"--set", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
+  return service::daemon_main(
+      argc, argv, kProgram, kDescription,
+      {"--set", "--stats", "--seconds", "--epoch", "--await-peers", "--clock-skew"}, run);
 }

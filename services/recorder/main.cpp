@@ -17,6 +17,7 @@
 #include "run_outputs.hpp"
 #include "scenario_loading.hpp"
 #include "stop_signal.hpp"
+#include "wall_clock.hpp"
 
 namespace {
 
@@ -57,8 +58,7 @@ std::optional<Clock::time_point> give_up_at(const config::Scenario& scenario,
                                             Clock::time_point started) {
   std::optional<Clock::time_point> give_up;
   if (scenario.timing.clock == config::Clock::realtime) {
-    const double wall_now =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double wall_now = service::wall_clock_s();
     const double end =
         epoch.value_or(wall_now) +
         static_cast<double>(scenario.timing.steps() + 1) * scenario.timing.sample_time + 5.0;
@@ -134,9 +134,7 @@ int run(const service::DaemonArgs& args) {
     const bus::Step k = complete();
     if (!first_at && k >= 0) {
       first_at = Clock::now();
-      const double unix_now =
-          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-              .count();
+      const double unix_now = service::wall_clock_s();
       log->info("step 0 recorded at unix={:.6f}", unix_now);
     }
     if (k == steps - 1) break;
@@ -178,6 +176,7 @@ int run(const service::DaemonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return service::daemon_main(argc, argv, kProgram, kDescription,
-                              {"--out", "--set", "--seconds", "--epoch", "--await-peers"}, run);
+  return service::daemon_main(
+      argc, argv, kProgram, kDescription,
+      {"--out", "--set", "--seconds", "--epoch", "--await-peers", "--clock-skew"}, run);
 }

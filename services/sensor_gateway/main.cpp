@@ -112,6 +112,7 @@ void SensorGateway::finish(const service::StepsRun& run, const service::StepCloc
       run.ran, run.reason, published_, missing, link_.receiver().total());
   service::write_stats(stats, kProgram, run.ran, run.reason, link_, [&](runtime::JsonWriter& json) {
     clock.write_json(json);
+    member_.write_clock_json(json);
     json.field("published", published_);
     json.field("missing", missing);
     json.key("pose_frames").begin_object();
@@ -140,6 +141,7 @@ int run(const service::DaemonArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return service::daemon_main(argc, argv, kProgram, kDescription,
-                              {"--set", "--stats", "--seconds", "--epoch", "--await-peers"}, run);
+  return service::daemon_main(
+      argc, argv, kProgram, kDescription,
+      {"--set", "--stats", "--seconds", "--epoch", "--await-peers", "--clock-skew"}, run);
 }

@@ -58,6 +58,13 @@ Commands declare_commands(CLI::App& app, Args& a) {
           "--host", [&a](const std::string& v) { a.host = v; },
           "start only the processes hosts: places on H (default localhost)")
       ->type_name("H");
+  c.launch
+      ->add_option_function<double>(
+          "--clock-skew", [&a](double v) { a.clock_skew = v; },
+          "pass --clock-skew S to every process started: they act as on a host whose wall clock "
+          "is S seconds ahead (negative: behind), to rehearse unsynchronised clocks")
+      ->check(CLI::Range(-3600.0, 3600.0))
+      ->type_name("S");
   add_set(*c.launch, a);
   add_allow_unstable(*c.launch, a);
 

@@ -19,6 +19,7 @@ struct Args {
   std::optional<std::string> out;      ///< --out DIR
   std::optional<std::string> vendor;   ///< --vendor V (launch)
   std::optional<std::string> host;     ///< --host H (launch)
+  std::optional<double> clock_skew;    ///< --clock-skew S (launch)
   bool allow_unstable = false;         ///< --allow-unstable
   bool json = false;                   ///< --json
   bool matrices = false;               ///< --matrices

@@ -248,7 +248,8 @@ int run_launch(Args args) {
   const std::string run = run_id_of(*scenario, !share.elsewhere.empty());
   if (scenario->transport.run_id.empty()) overrides.push_back("transport.run_id=" + run);
   const launch::LaunchRequest request{own_directory(), scenario->source, overrides,
-                                      args.out ? *args.out : "out/" + scenario->name};
+                                      args.out ? *args.out : "out/" + scenario->name,
+                                      args.clock_skew};
   if (!prepare_out(request.out)) return service::kExitFailed;
   if (scenario->launch.look_for_runs > 0.0) {
     name_other_runs(*scenario, transport::resolve_vendor(share.here.front()->vendor), run, *log);

@@ -9,7 +9,7 @@ set(_e2e_cases
     lockstep-table-fastdds lockstep-table-cyclonedds lockstep-table-mixed
     lockstep-paper-fastdds lockstep-paper-cyclonedds lockstep-paper-mixed
     lockstep-30 realtime sigint kill-gateway kill-recorder-fastdds
-    kill-recorder-cyclonedds kill-sensor kill-cloud bad-config two-hosts
+    kill-recorder-cyclonedds kill-sensor kill-cloud bad-config two-hosts clock-skew
     impaired-paper-fastdds impaired-paper-cyclonedds impaired-paper-mixed impaired-table
     kernel-loss-fastdds kernel-loss-cyclonedds kernel-loss-mixed kernel-loss-realtime
     two-runs-fastdds two-runs-cyclonedds)
@@ -28,7 +28,7 @@ endfunction()
 
 foreach(case ${_e2e_cases})
   smcpc_e2e_case(launch_test.py ${case})
-  if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud|kernel-loss-realtime)$")
+  if(case MATCHES "^(realtime|sigint|kill-gateway|kill-recorder-.*|kill-sensor|kill-cloud|kernel-loss-realtime|clock-skew)$")
     set_tests_properties(e2e_${case} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endforeach()

@@ -27,6 +27,8 @@ cases:
   two-runs-VENDOR         two launches on one DDS domain at once: each equal to
                           simulate, the second names the first
   kernel-loss-VENDOR      10 % of UDP dropped by nftables in a namespace
+  clock-skew              realtime, cloud-b's host launched with --clock-skew
+                          0.05: cloud-b estimates the 50 ms and warns
 """
 import json
 import math
@@ -470,6 +472,55 @@ def kernel_loss(config, vendor):
         fail(f"the rule dropped too little to mean anything: {p.stdout}")
 
 
+def clock_skew(config):
+    """Realtime on two "hosts" of this machine, the second (cloud-b) started
+    with --clock-skew 0.05: its processes act as on a host whose clock is
+    50 ms ahead. cloud-b estimates +50 ms within its bound and warns, naming
+    its host; every process of the first host estimates less than 5 ms."""
+    skew_ms = 50.0
+    out = os.path.join(WORK, CASE)
+    sets = common_sets(20, "realtime") + vendor_sets("cyclonedds") + [
+        "--set", "hosts={cloud-b: second}"]
+    second = subprocess.Popen([LAUNCH, "launch", config, "--out", out + "-second",
+                               "--host", "second", "--clock-skew", str(skew_ms / 1e3)] + sets,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = launch(config, sets, out)
+    try:
+        s_out, s_err = second.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        second.kill()
+        s_out, s_err = second.communicate()
+    print("second host:", s_err[-1500:])
+    if first.returncode != 0 or second.returncode != 0:
+        fail(f"exit codes {first.returncode} (localhost), {second.returncode} (second)")
+    b = stats(out + "-second", "cloud-node_cloud-b")["clock"]
+    print("cloud-b:", b)
+    if b["offset_ms"] is None or b["estimates"] < 10:
+        fail(f"cloud-b made no or too few estimates: {b}")
+    if abs(b["offset_ms"] - skew_ms) > b["error_ms"] + 0.5 or b["error_ms"] > 10.0:
+        fail(f"cloud-b's estimate {b['offset_ms']:.2f} ms (bound {b['error_ms']:.2f} ms) does "
+             f"not hold its {skew_ms} ms skew")
+    if b["skew_s"] != skew_ms / 1e3:
+        fail(f"cloud-b was not given the skew: {b}")
+    warning = "cloud-node/cloud-b: the clock of host 'second' is +"
+    if warning not in s_out + s_err:
+        fail("cloud-b did not warn that its host's clock is off")
+    if "the clock of host" in first.stdout + first.stderr:
+        fail("a process without skew warned about its clock")
+    names = [f[:-len(".json")] for f in os.listdir(os.path.join(out, "stats"))]
+    for name in names:
+        c = stats(out, name)["clock"]
+        print(name, c)
+        if name == "plant":
+            if not c.get("is_reference") or c["processes_heard"] < len(names):
+                fail(f"the plant is the reference and hears every process: {c}")
+            continue
+        if c["offset_ms"] is None or abs(c["offset_ms"]) > 5.0:
+            fail(f"{name} (no skew) estimated {c['offset_ms']} ms")
+    print(f"clock-skew: cloud-b {b['offset_ms']:+.2f} ms (bound {b['error_ms']:.2f} ms) for a "
+          f"{skew_ms} ms skew; the unskewed processes under 5 ms")
+
+
 def main():
     os.makedirs(WORK, exist_ok=True)
     shm_before = shm_entries()
@@ -512,6 +563,8 @@ def main():
         if not same_files(os.path.join(out, "trajectory.csv"), os.path.join(sim, "trajectory.csv")):
             fail("the two-host run differs from smcpc simulate")
         print("two hosts: 7 + 1 processes, trajectory.csv equal to simulate's")
+    elif CASE == "clock-skew":
+        clock_skew(example)
     elif CASE == "lockstep-30":
         config = os.path.join(WORK, "ring-30.yaml")
         thirty_agents(config)

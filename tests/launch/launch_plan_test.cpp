@@ -73,6 +73,21 @@ TEST(LaunchPlan, RealtimeProcessesAwaitTheirPeersAndLockstepOnesNeedNotBeTold) {
   }
 }
 
+TEST(LaunchPlan, ClockSkewIsPassedToEveryProcessExactly) {
+  const auto s = paper({"transport.vendor=fastdds"});
+  auto r = request();
+  r.clock_skew = -0.0123456789;
+  for (const auto& p : runtime::plan_topology(s).processes) {
+    const auto argv = child_spec(s, p, r).argv;
+    const auto it = std::find(argv.begin(), argv.end(), "--clock-skew");
+    ASSERT_NE(it, argv.end()) << p.id;
+    ASSERT_NE(it + 1, argv.end()) << p.id;
+    EXPECT_EQ(std::stod(*(it + 1)), -0.0123456789) << p.id << ": the value survives the text";
+    const auto plain = child_spec(s, p, request()).argv;
+    EXPECT_EQ(std::count(plain.begin(), plain.end(), "--clock-skew"), 0) << p.id;
+  }
+}
+
 TEST(LaunchPlan, RestartPolicyAndStopOrderComeFromTheScenarioAndTopology) {
   const auto s =
       paper({"transport.vendor=fastdds", "timing.clock=realtime",

@@ -148,9 +148,13 @@ TEST_P(BusContract, EveryTopicTypeRoundTripsWithExactValues) {
       2, 43, {0.1, -0.2, 0.003, 0.4, -0.5, 0.006, 5e-324, -0.0, 1.7976931348623157e308}};
   const bus::ActuationSample act{1, 44, 0.25, -0.125, 0.075};
   const bus::TruthSample truth{0, 45, {1, 2, 3, 4, 5, 6}, {0.1, 0.2, 0.3}};
-  const bus::StatusSample status{
+  bus::StatusSample status{
       "cloud-node/cloud-a", 46, bus::StatusSample::State::running, 1, 2, 3, 1.5e-4, 1.7e9,
       std::string(64, 'r')};  // the longest run id
+  status.sent_s = 1797551208.780203;
+  status.clock_readings = {{std::string(128, 'p'), 4.25e-4}, {"recorder", -0.0493}};
+  status.clock_offset_s = -0.0125;
+  status.clock_offset_error_s = 3.5e-4;
   pair.writer->publish(pose);
   pair.writer->publish(pred);
   pair.writer->publish(cmd);
@@ -197,6 +201,10 @@ TEST_P(BusContract, EveryTopicTypeRoundTripsWithExactValues) {
   EXPECT_EQ(s.latency_s, status.latency_s);
   EXPECT_EQ(s.epoch_s, status.epoch_s);
   EXPECT_EQ(s.run, status.run);
+  EXPECT_EQ(s.sent_s, status.sent_s);
+  EXPECT_EQ(s.clock_readings, status.clock_readings);
+  EXPECT_EQ(s.clock_offset_s, status.clock_offset_s);
+  EXPECT_EQ(s.clock_offset_error_s, status.clock_offset_error_s);
 }
 
 TEST_P(BusContract, HundredAgentsShareOneKeyedTopic) {
@@ -350,6 +358,37 @@ TEST_P(DdsContract, MalformedSamplesAreDroppedAndCounted) {
   EXPECT_EQ(reader->drops().get(Topic::prediction, DropReason::bad_length), 2u);
   EXPECT_EQ(reader->drops().get(Topic::prediction, DropReason::non_finite), 1u);
   EXPECT_EQ(reader->drops().total(), 7u);
+}
+
+// The clock fields of a status (runtime/clock_offset.hpp) are checked like
+// any other: a forged or broken one must not reach the offset estimate.
+TEST_P(DdsContract, MalformedClockFieldsOfAStatusAreDroppedAndCounted) {
+  auto pair = make_pair(options(8));
+  auto* reader = dynamic_cast<DdsBus*>(pair.reader);
+  Inbox<bus::StatusSample> statuses;
+  pair.reader->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { statuses.push(s); }));
+  wait_matched(pair.writer, pair.reader, Topic::status);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto status = [](double sent, std::vector<bus::ClockReading> readings) {
+    bus::StatusSample s{"plant", 1, bus::StatusSample::State::running, 0, 0, 0, 0.0, 0.0, {}};
+    s.sent_s = sent;
+    s.clock_readings = std::move(readings);
+    return s;
+  };
+  pair.writer->publish(status(nan, {}));                   // non-finite
+  pair.writer->publish(status(1.0, {{"recorder", nan}}));  // non-finite
+  pair.writer->publish(status(1.0, {{"", 0.001}}));        // bad length
+  auto infinite_offset = status(1.0, {});
+  infinite_offset.clock_offset_error_s = std::numeric_limits<double>::infinity();
+  pair.writer->publish(infinite_offset);                     // non-finite
+  pair.writer->publish(status(2.0, {{"recorder", 0.002}}));  // good
+  ASSERT_TRUE(statuses.wait_for(1));
+  for (int i = 0; i < 100 && reader->drops().total() < 4; ++i) std::this_thread::sleep_for(10ms);
+  const auto got = statuses.items();
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].sent_s, 2.0);
+  EXPECT_EQ(reader->drops().get(Topic::status, DropReason::non_finite), 3u);
+  EXPECT_EQ(reader->drops().get(Topic::status, DropReason::bad_length), 1u);
 }
 
 TEST_P(DdsContract, HistoryDepthBoundsWhatASlowReaderGets) {

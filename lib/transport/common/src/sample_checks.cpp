@@ -91,7 +91,14 @@ std::optional<DropReason> check(const bus::TruthSample& s, const SampleLimits& l
 std::optional<DropReason> check(const bus::StatusSample& s, const SampleLimits&) {
   if (s.process.empty() || s.process.size() > 128 || s.run.size() > 64)
     return DropReason::bad_length;
-  if (!finite(s.latency_s) || !finite(s.epoch_s)) return DropReason::non_finite;
+  if (s.clock_readings.size() > bus::StatusSample::kMaxClockReadings) return DropReason::bad_length;
+  for (const auto& r : s.clock_readings) {
+    if (r.process.empty() || r.process.size() > 128) return DropReason::bad_length;
+    if (!finite(r.one_way_s)) return DropReason::non_finite;
+  }
+  if (!finite(s.latency_s) || !finite(s.epoch_s) || !finite(s.sent_s) ||
+      !finite(s.clock_offset_s) || !finite(s.clock_offset_error_s))
+    return DropReason::non_finite;
   return std::nullopt;
 }
 

@@ -16,6 +16,14 @@ dds_sequence_double borrow(const std::vector<double>& v) {
   return seq;
 }
 
+// Into a char[N] of a bounded IDL string: at most N - 1 characters and a NUL.
+template <std::size_t N>
+void put_bounded(char (&to)[N], const std::string& from) {
+  const std::size_t n = std::min(from.size(), N - 1);
+  std::memcpy(to, from.data(), n);
+  to[n] = '\0';
+}
+
 std::vector<double> copy(const dds_sequence_double& seq) {
   if (seq._length == 0 || seq._buffer == nullptr) return {};
   return std::vector<double>(seq._buffer, seq._buffer + seq._length);
@@ -71,12 +79,11 @@ smcpc_msg_TruthSample to_wire(const bus::TruthSample& s) {
   return w;
 }
 
-smcpc_msg_StatusSample to_wire(const bus::StatusSample& s) {
-  smcpc_msg_StatusSample w{};
+StatusWire to_wire(const bus::StatusSample& s) {
+  StatusWire out;
+  smcpc_msg_StatusSample& w = out.sample;
   // string<128> is char[129]: at most 128 characters and always a NUL.
-  const std::size_t n = std::min(s.process.size(), sizeof(w.process) - 1);
-  std::memcpy(w.process, s.process.data(), n);
-  w.process[n] = '\0';
+  put_bounded(w.process, s.process);
   w.step = s.step;
   w.state = static_cast<std::uint8_t>(s.state);
   w.deadline_misses = s.deadline_misses;
@@ -84,10 +91,23 @@ smcpc_msg_StatusSample to_wire(const bus::StatusSample& s) {
   w.dropped_samples = s.dropped_samples;
   w.latency_s = s.latency_s;
   w.epoch_s = s.epoch_s;
-  const std::size_t r = std::min(s.run.size(), sizeof(w.run) - 1);
-  std::memcpy(w.run, s.run.data(), r);
-  w.run[r] = '\0';
-  return w;
+  put_bounded(w.run, s.run);
+  w.sent_s = s.sent_s;
+  const std::size_t readings =
+      std::min(s.clock_readings.size(), bus::StatusSample::kMaxClockReadings);
+  out.readings.resize(readings);
+  for (std::size_t i = 0; i < readings; ++i) {
+    put_bounded(out.readings[i].process, s.clock_readings[i].process);
+    out.readings[i].one_way_s = s.clock_readings[i].one_way_s;
+  }
+  // Borrowed like the double sequences; a move of `out` keeps the buffer.
+  w.clock_readings._buffer = out.readings.data();
+  w.clock_readings._length = static_cast<std::uint32_t>(readings);
+  w.clock_readings._maximum = w.clock_readings._length;
+  w.clock_readings._release = false;
+  w.clock_offset_s = s.clock_offset_s;
+  w.clock_offset_error_s = s.clock_offset_error_s;
+  return out;
 }
 
 bus::PoseSample from_wire(const smcpc_msg_PoseSample& w) {
@@ -150,6 +170,17 @@ bus::StatusSample from_wire(const smcpc_msg_StatusSample& w) {
   s.latency_s = w.latency_s;
   s.epoch_s = w.epoch_s;
   s.run.assign(w.run, strnlen(w.run, sizeof(w.run)));
+  s.sent_s = w.sent_s;
+  if (w.clock_readings._buffer != nullptr) {
+    s.clock_readings.reserve(w.clock_readings._length);
+    for (std::uint32_t i = 0; i < w.clock_readings._length; ++i) {
+      const auto& r = w.clock_readings._buffer[i];
+      s.clock_readings.push_back(
+          {std::string(r.process, strnlen(r.process, sizeof(r.process))), r.one_way_s});
+    }
+  }
+  s.clock_offset_s = w.clock_offset_s;
+  s.clock_offset_error_s = w.clock_offset_error_s;
   return s;
 }
 

@@ -4,6 +4,8 @@
 
 #include <dds/dds.h>
 
+#include <vector>
+
 #include "ActuationSample.h"
 #include "CommandSample.h"
 #include "PoseSample.h"
@@ -58,8 +60,23 @@ smcpc_msg_PredictionSample to_wire(const bus::PredictionSample& s);
 smcpc_msg_CommandSample to_wire(const bus::CommandSample& s);
 smcpc_msg_ActuationSample to_wire(const bus::ActuationSample& s);
 smcpc_msg_TruthSample to_wire(const bus::TruthSample& s);
-/// The process name is cut to the 128 characters of the IDL bound.
-smcpc_msg_StatusSample to_wire(const bus::StatusSample& s);
+/// A status on the wire, with the storage its clock readings borrow.
+struct StatusWire {
+  smcpc_msg_StatusSample sample{};
+  std::vector<smcpc_msg_ClockReading> readings;
+};
+/// Process names are cut to the 128 characters of the IDL bound, the
+/// readings to StatusSample::kMaxClockReadings.
+StatusWire to_wire(const bus::StatusSample& s);
+
+/// What dds_write takes for a to_wire result.
+template <typename Wire>
+const void* wire_data(const Wire& w) {
+  return &w;
+}
+inline const void* wire_data(const StatusWire& w) {
+  return &w.sample;
+}
 
 // from_wire copies everything (sequences included), so the source may be a
 // loaned sample that is returned right afterwards.

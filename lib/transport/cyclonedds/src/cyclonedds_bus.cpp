@@ -92,7 +92,7 @@ void CycloneDdsBus::write_sample(const T& sample, std::size_t writer) {
   const Topic t = T::kTopic;
   const auto wire = cyclonedds::to_wire(sample);
   const cyclonedds::WriteScope scope;
-  const dds_return_t rc = dds_write(writers_[index(t)][writer], &wire);
+  const dds_return_t rc = dds_write(writers_[index(t)][writer], cyclonedds::wire_data(wire));
   if (rc < 0) note_write_failure(t, rc);
 }
 

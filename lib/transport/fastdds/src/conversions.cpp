@@ -1,6 +1,7 @@
 #include "conversions.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace smcpc::transport::fastdds {
 
@@ -55,6 +56,17 @@ void to_wire(const bus::StatusSample& in, msg::StatusSample& out) {
   out.latency_s(in.latency_s);
   out.epoch_s(in.epoch_s);
   out.run(in.run.substr(0, kRunBound));
+  out.sent_s(in.sent_s);
+  const std::size_t readings =
+      std::min(in.clock_readings.size(), bus::StatusSample::kMaxClockReadings);
+  auto& wire = out.clock_readings();
+  wire.resize(readings);
+  for (std::size_t i = 0; i < readings; ++i) {
+    wire[i].process(in.clock_readings[i].process.substr(0, kProcessBound));
+    wire[i].one_way_s(in.clock_readings[i].one_way_s);
+  }
+  out.clock_offset_s(in.clock_offset_s);
+  out.clock_offset_error_s(in.clock_offset_error_s);
 }
 
 void from_wire(const msg::PoseSample& in, bus::PoseSample& out) {
@@ -105,6 +117,17 @@ void from_wire(const msg::StatusSample& in, bus::StatusSample& out) {
   out.latency_s = in.latency_s();
   out.epoch_s = in.epoch_s();
   out.run = in.run();
+  out.sent_s = in.sent_s();
+  out.clock_readings.clear();
+  out.clock_readings.reserve(in.clock_readings().size());
+  for (const auto& r : in.clock_readings()) {
+    bus::ClockReading c;
+    c.process = r.process();  // a bounded string: assigned, as process above
+    c.one_way_s = r.one_way_s();
+    out.clock_readings.push_back(std::move(c));
+  }
+  out.clock_offset_s = in.clock_offset_s();
+  out.clock_offset_error_s = in.clock_offset_error_s();
 }
 
 }  // namespace smcpc::transport::fastdds

@@ -80,6 +80,13 @@ struct TruthSample {
 
 /// Every process -> launcher and monitors: health and progress, about once a
 /// step and at least once a second. Keyed by process.
+/// What the plant hears from one process (StatusSample::clock_readings).
+struct ClockReading {
+  std::string process;     ///< e.g. "cloud-node/cloud-a"
+  double one_way_s = 0.0;  ///< smallest recent (arrival at the plant - its sent_s) [s]
+  bool operator==(const ClockReading&) const = default;
+};
+
 struct StatusSample {
   static constexpr Topic kTopic = Topic::status;
   static constexpr std::string_view kKey = "status";  ///< in configuration and logs
@@ -98,6 +105,19 @@ struct StatusSample {
   /// The run the process belongs to (transport.run_id, at most 64
   /// characters): what `smcpc launch` names when it finds another run.
   std::string run;
+  /// The sender's wall clock when it wrote this sample [s since 1970].
+  double sent_s = 0.0;
+  /// Only in the plant's status: for each process it hears, the smallest
+  /// recent one-way reading (its delay from that process minus that
+  /// process's clock offset). Half of what a process needs to estimate its
+  /// offset to the plant's clock (runtime/clock_offset.hpp). At most
+  /// kMaxClockReadings.
+  std::vector<ClockReading> clock_readings{};
+  /// The sender's clock minus the plant's [s], estimated; 0 until known.
+  double clock_offset_s = 0.0;
+  /// The estimate's error bound [s] (half the round trip); negative until known.
+  double clock_offset_error_s = -1.0;
+  static constexpr std::size_t kMaxClockReadings = 1024;
 };
 
 }  // namespace smcpc::bus
