@@ -98,7 +98,8 @@ void RunMember::on_status(const bus::StatusSample& s) {
 void RunMember::note_offset(runtime::ClockOffset e) {
   offset_ = e;
   ++offset_estimates_;
-  max_abs_offset_s_ = std::max(max_abs_offset_s_, std::abs(e.offset_s));
+  max_offset_beyond_error_s_ =
+      std::max(max_offset_beyond_error_s_, std::abs(e.offset_s) - e.error_s);
   status_.clock_offset_s = e.offset_s;
   status_.clock_offset_error_s = e.error_s;
   // Only realtime steps by the wall clock; lockstep does not care.
@@ -132,7 +133,7 @@ void RunMember::write_clock_json(runtime::JsonWriter& json) const {
   } else if (offset_) {
     json.field("offset_ms", offset_->offset_s * 1e3);
     json.field("error_ms", offset_->error_s * 1e3);
-    json.field("max_abs_offset_ms", max_abs_offset_s_ * 1e3);
+    json.field("max_offset_beyond_error_ms", max_offset_beyond_error_s_ * 1e3);
   } else {
     json.key("offset_ms").null();
   }

@@ -83,7 +83,8 @@ class RunMember {
   /// reference (none when the topology has no plant).
   std::optional<runtime::ClockOffset> clock_offset() const { return offset_; }
   /// The "clock" object of --stats: the reference, the newest estimate, its
-  /// bound, the largest |offset| seen and how many estimates there were.
+  /// bound, the largest |offset| less its bound seen (what the offset was at
+  /// least, at worst) and how many estimates there were.
   void write_clock_json(runtime::JsonWriter& json) const;
 
   /// Before leaving: waits (bounded) until every sample written so far is
@@ -112,8 +113,8 @@ class RunMember {
   runtime::OneWayReadings heard_;  // one-way readings of every status sender
   std::optional<runtime::ClockOffset> offset_;
   long offset_estimates_ = 0;
-  double max_abs_offset_s_ = 0.0;
-  bool offset_warned_ = false;  // above T/10 and not yet back below T/20
+  double max_offset_beyond_error_s_ = 0.0;  // max(|offset| - error, 0) over the run
+  bool offset_warned_ = false;              // above T/10 and not yet back below T/20
   void on_status(const bus::StatusSample& s);
   void note_offset(runtime::ClockOffset e);
 

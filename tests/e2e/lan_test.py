@@ -31,6 +31,8 @@ import subprocess
 import sys
 import time
 
+import formation
+
 BIN, SRC, WORK, CASE, DOMAIN, PORT = sys.argv[1:7]
 DOMAIN = int(DOMAIN)
 PORT = int(PORT)
@@ -168,9 +170,9 @@ def start_units(holders, host, sets, state):
     return started
 
 
-def wait_units(started, seconds):
-    """Every unit's exit code (None: killed after `seconds`), logs printed on failure."""
-    deadline = time.monotonic() + seconds
+def wait_units(started, deadline):
+    """Every unit's exit code (None: killed at `deadline`, a time.monotonic()),
+    logs printed on failure."""
     codes = {}
     for unit, (p, log) in started.items():
         try:
@@ -227,8 +229,9 @@ def run_units(holders, outs, sets):
         fail(f"a key with a space cannot pass through SMCPC_ARGS: {daemon_sets}")
     started = {h: start_units(holders, h, daemon_sets, outs[h]) for h in HOSTS}
     codes = {}
+    deadline = time.monotonic() + 300  # one for all hosts, within the namespaces' lifetime
     for h in HOSTS:
-        codes.update(wait_units(started[h], 300))
+        codes.update(wait_units(started[h], deadline))
     print("units:", codes, flush=True)
     bad = {u: c for u, c in codes.items() if c != 0}
     if bad:
@@ -291,8 +294,8 @@ def main_in_namespace():
             h.kill()
             h.wait()
     if realtime:
-        # Nothing resends in realtime: what cb loses is missing, and its
-        # controller runs on what arrives. The run must complete (above) and
+        # The device links do not resend in realtime, and DDS gives up on
+        # what is too late: cb's controller runs on what arrives. The run must complete (above) and
         # the formation settle.
         check_formation_settles(outs["table"], 0.05)
         check_captures(captures, mode)
@@ -309,14 +312,11 @@ def main_in_namespace():
 
 
 def check_formation_settles(out, band):
-    with open(os.path.join(out, "summary.json")) as f:
-        formation = json.load(f)["formation"]
-    print("formation:", formation)
-    for axis in ("x", "y"):
-        steady = formation[axis]["steady_state_error"]
-        if steady is None or steady > band:
-            fail(f"formation {axis}: steady-state error {steady} m, above {band} m")
+    problem = formation.unsettled(out, band)
+    if problem:
+        fail(problem)
     print(f"the formation settled within {band} m")
+
 
 
 def is_device(sport, dport):

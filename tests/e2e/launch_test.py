@@ -39,6 +39,8 @@ import subprocess
 import sys
 import time
 
+import formation
+
 BIN, SRC, WORK, CASE, DOMAIN, PORT = sys.argv[1:7]
 DOMAIN = int(DOMAIN)
 PORT = int(PORT)
@@ -361,13 +363,10 @@ def formation_error(rows, k):
 
 
 def check_formation_settles(out, band):
-    with open(os.path.join(out, "summary.json")) as f:
-        formation = json.load(f)["formation"]
-    print("formation:", formation)
-    for axis in ("x", "y"):
-        steady = formation[axis]["steady_state_error"]
-        if steady is None or steady > band:
-            fail(f"formation {axis}: steady-state error {steady} m, above {band} m")
+    problem = formation.unsettled(out, band)
+    if problem:
+        fail(problem)
+
 
 
 def wait_for_line(path, text, seconds):
@@ -452,8 +451,8 @@ def kernel_loss(config, vendor):
         if p.returncode != 0:
             fail(f"{' '.join(cmd)}: {p.stderr.strip()}")
     if vendor == "realtime":
-        # Nothing resends in realtime: a lost frame or sample is missing,
-        # and the controllers run on what arrives. The run must complete and
+        # The device links do not resend in realtime, and DDS gives up on
+        # what is too late: the controllers run on what arrives. The run must complete and
         # the formation settle.
         out = os.path.join(WORK, CASE)
         p = launch(config, common_sets(60, "realtime") + vendor_sets("cyclonedds"), out)
@@ -512,8 +511,10 @@ def clock_skew(config):
         c = stats(out, name)["clock"]
         print(name, c)
         if name == "plant":
-            if not c.get("is_reference") or c["processes_heard"] < len(names):
-                fail(f"the plant is the reference and hears every process: {c}")
+            # Every other process: this host's stats but its own, cloud-b and
+            # the recorder (which writes no stats).
+            if not c.get("is_reference") or c["processes_heard"] != len(names) - 1 + 2:
+                fail(f"the plant is the reference and hears every other process: {c}")
             continue
         if c["offset_ms"] is None or abs(c["offset_ms"]) > 5.0:
             fail(f"{name} (no skew) estimated {c['offset_ms']} ms")

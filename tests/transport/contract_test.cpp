@@ -363,7 +363,7 @@ TEST_P(DdsContract, MalformedSamplesAreDroppedAndCounted) {
 // The clock fields of a status (runtime/clock_offset.hpp) are checked like
 // any other: a forged or broken one must not reach the offset estimate.
 TEST_P(DdsContract, MalformedClockFieldsOfAStatusAreDroppedAndCounted) {
-  auto pair = make_pair(options(8));
+  auto pair = make_pair(options(13));
   auto* reader = dynamic_cast<DdsBus*>(pair.reader);
   Inbox<bus::StatusSample> statuses;
   pair.reader->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { statuses.push(s); }));

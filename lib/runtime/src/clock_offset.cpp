@@ -1,6 +1,7 @@
 #include "smcpc/runtime/clock_offset.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace smcpc::runtime {
@@ -32,7 +33,7 @@ std::vector<bus::ClockReading> OneWayReadings::readings(std::size_t limit) const
 
 ClockOffset estimate_offset(double from_reference_s, double to_reference_s) {
   return {(from_reference_s - to_reference_s) / 2.0,
-          std::max(0.0, (from_reference_s + to_reference_s) / 2.0)};
+          std::abs(from_reference_s + to_reference_s) / 2.0};
 }
 
 std::optional<double> reading_of(const std::vector<bus::ClockReading>& readings,

@@ -263,10 +263,16 @@ TEST(FrameLink, LingerEndsAtItsBoundWhenThePeerNeverFallsQuiet) {
     const auto deadline = Clock::now() + 10s;
     while (!done && Clock::now() < deadline) p.a.pump(1ms);
   });
+  const auto started = Clock::now();
   const std::size_t heard = p.b.linger(100ms, 300ms);
+  const auto took = Clock::now() - started;
   done = true;
   sender.join();
   EXPECT_GE(heard, 2u) << "the resends kept coming, so linger kept listening";
+  // It listened until its bound, not until the first quiet 100 ms (there
+  // was none), and it did end: well before the sender's own 10 s.
+  EXPECT_GE(took, 300ms);
+  EXPECT_LT(took, 5s);
   EXPECT_EQ(p.a.outstanding(), 1u);
   // And once nobody talks (what a sent before it stopped drained first),
   // linger hears nothing and returns.

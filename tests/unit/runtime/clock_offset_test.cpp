@@ -64,10 +64,12 @@ TEST(ClockOffset, AClockThatStepsIsFollowedOnceTheWindowHasForgottenItsOldReadin
   EXPECT_NEAR(c.estimate().offset_s, -0.080, 0.001);
 }
 
-TEST(ClockOffset, NegativeRoundTripGivesAZeroBoundNotANegativeOne) {
+// Readings from both sides of a clock step can add up to a negative round
+// trip: the bound then says how inconsistent they are, never "exact".
+TEST(ClockOffset, ANegativeRoundTripGivesABoundAsLargeAsTheInconsistency) {
   const auto e = estimate_offset(-0.010, 0.004);
   EXPECT_DOUBLE_EQ(e.offset_s, -0.007);
-  EXPECT_EQ(e.error_s, 0.0);
+  EXPECT_DOUBLE_EQ(e.error_s, 0.003);
 }
 
 TEST(OneWayReadings, KeepsTheSmallestOfTheWindowPerSender) {

@@ -64,6 +64,12 @@ smcpc_msg_TruthSample to_wire(const bus::TruthSample& s);
 struct StatusWire {
   smcpc_msg_StatusSample sample{};
   std::vector<smcpc_msg_ClockReading> readings;
+  // A copy would point into the original's readings; a move keeps the buffer.
+  StatusWire() = default;
+  StatusWire(const StatusWire&) = delete;
+  StatusWire& operator=(const StatusWire&) = delete;
+  StatusWire(StatusWire&&) = default;
+  StatusWire& operator=(StatusWire&&) = default;
 };
 /// Process names are cut to the 128 characters of the IDL bound, the
 /// readings to StatusSample::kMaxClockReadings.

@@ -78,8 +78,6 @@ struct TruthSample {
   std::array<double, 3> input{};  ///< fx [N], fy [N], torque [N m]
 };
 
-/// Every process -> launcher and monitors: health and progress, about once a
-/// step and at least once a second. Keyed by process.
 /// What the plant hears from one process (StatusSample::clock_readings).
 struct ClockReading {
   std::string process;     ///< e.g. "cloud-node/cloud-a"
@@ -87,6 +85,8 @@ struct ClockReading {
   bool operator==(const ClockReading&) const = default;
 };
 
+/// Every process -> launcher and monitors: health and progress, about once a
+/// step and at least once a second. Keyed by process.
 struct StatusSample {
   static constexpr Topic kTopic = Topic::status;
   static constexpr std::string_view kKey = "status";  ///< in configuration and logs
@@ -117,7 +117,7 @@ struct StatusSample {
   double clock_offset_s = 0.0;
   /// The estimate's error bound [s] (half the round trip); negative until known.
   double clock_offset_error_s = -1.0;
-  static constexpr std::size_t kMaxClockReadings = 1024;
+  static constexpr std::size_t kMaxClockReadings = 256;
 };
 
 }  // namespace smcpc::bus

@@ -56,8 +56,8 @@ struct ClockOffset {
 
 /// The estimate above from a = `from_reference_s`, b = `to_reference_s`.
 /// a + b is the round trip and cannot be negative with real delays; if it is
-/// (a clock stepped between the readings), the bound is 0 and the next
-/// readings correct it.
+/// (a clock stepped between the readings), the bound is |a + b| / 2, as
+/// inconsistent as the readings, and the next readings correct it.
 ClockOffset estimate_offset(double from_reference_s, double to_reference_s);
 
 /// The reading of `process` among a status's clock_readings.
