@@ -84,6 +84,13 @@ void RunMember::on_status(const bus::StatusSample& s) {
   if (s.state != bus::StatusSample::State::starting) ready_.insert(s.process);
   if (s.epoch_s > 0.0) epoch_seen_ = s.epoch_s;
   if (s.process == self_->id || s.sent_s <= 0.0) return;
+  // Only the run's own processes: the readings are kept per sender, and a
+  // peer making up names must not grow them (nor crowd the plant's
+  // clock_readings).
+  const auto& procs = topology_.processes;
+  if (std::none_of(procs.begin(), procs.end(), [&](const auto& p) { return p.id == s.process; })) {
+    return;
+  }
   // When it arrived (the middleware's thread stamped it), on this wall clock.
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - queued_->arrival_time())
