@@ -23,6 +23,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+# libcrypto: DDS Security's files (lib/security) and the device frames' HMACs.
+find_package(OpenSSL 3 REQUIRED)
 
 # Warnings apply to our targets only (through this interface library), never
 # to the dependencies' headers.
@@ -51,6 +53,7 @@ add_subdirectory(lib/config)
 add_subdirectory(lib/runtime)
 add_subdirectory(lib/devices)
 add_subdirectory(lib/transport)
+add_subdirectory(lib/security)
 add_subdirectory(services/common)
 add_subdirectory(services/launch)
 add_subdirectory(services/smcpc)

@@ -13,6 +13,7 @@
 
 #include "daemon.hpp"
 #include "daemon_args.hpp"
+#include "device_keys.hpp"
 #include "device_service.hpp"
 #include "lockstep_wait.hpp"
 #include "run_member.hpp"
@@ -207,6 +208,7 @@ ActuatorGateway::ActuatorGateway(const config::Scenario& scenario, service::RunM
   link_options.name = "actuator_gateway.link";
   for (const auto& a : agents_) link_options.agents.push_back(static_cast<std::uint16_t>(a.agent));
   link_options.takes = {};  // it only sends; acks are taken (lockstep)
+  link_options.keys = service::device_keys(scenario);
   link_options.reliable = lockstep;
   link_options.max_resends = service::max_resends(scenario);
   link_options.resend_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -270,6 +272,7 @@ void ActuatorGateway::finish(const service::StepsRun& run, const service::StepCl
                        [&](runtime::JsonWriter& json) {
                          clock.write_json(json);
                          member_.write_clock_json(json);
+                         member_.write_dds_json(json);
                          json.key("agents").begin_object();
                          for (const auto& a : agents_) write_agent(json, a);
                          json.end_object();

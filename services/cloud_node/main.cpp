@@ -192,6 +192,7 @@ void CloudNode::finish(const service::StepsRun& run, const service::StepClock& c
     json.field("vendor", member_.vendor());
     clock.write_json(json);
     member_.write_clock_json(json);
+    member_.write_dds_json(json);
     json.field("late_samples", latency_.late());
     latency_.write(json);
     json.field("dropped_samples", static_cast<long>(member_.dds().drops().total()));

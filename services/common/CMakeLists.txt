@@ -7,16 +7,17 @@ target_link_libraries(smcpc_service PUBLIC smcpc_config CLI11::CLI11 PRIVATE spd
 target_compile_definitions(smcpc_service PRIVATE SMCPC_VERSION="${PROJECT_VERSION}")
 
 # The device executables' shared parts (DDS bus, step clock, --stats).
-add_library(smcpc_device_service STATIC daemon.cpp device_service.cpp link_latency.cpp lockstep_wait.cpp run_member.cpp
-                                        run_outputs.cpp)
+add_library(smcpc_device_service STATIC daemon.cpp device_keys.cpp device_service.cpp link_latency.cpp lockstep_wait.cpp run_member.cpp
+                                        run_outputs.cpp security_plan.cpp)
 target_include_directories(smcpc_device_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smcpc_device_service PUBLIC smcpc_service smcpc_runtime smcpc_device_udp
-                                           smcpc_transport smcpc_scenario_transport
+                                           smcpc_transport smcpc_scenario_transport smcpc_security
                                            PRIVATE spdlog::spdlog smcpc_warnings)
 
 # What a scenario asks of the transport (DdsOptions): above both the
 # configuration and the transport, so that no backend links the YAML parser.
-add_library(smcpc_scenario_transport STATIC dds_options.cpp lan.cpp)
+# With transport.security, the files of each process's slot (secure_files).
+add_library(smcpc_scenario_transport STATIC dds_options.cpp lan.cpp opaque_names.cpp secure_files.cpp)
 target_include_directories(smcpc_scenario_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smcpc_scenario_transport PUBLIC smcpc_config smcpc_transport_common
-                                               PRIVATE smcpc_warnings)
+                                               PRIVATE smcpc_security smcpc_warnings)

@@ -144,6 +144,7 @@ void write_link_stats(runtime::JsonWriter& json, const devices::FrameLink& link)
   const auto& s = link.socket();
   json.key("udp").begin_object();
   json.field("local", devices::to_string(link.local_endpoint()));
+  json.field("authenticated", link.authenticated());
   json.field("received", static_cast<long long>(s.received()));
   json.field("truncated", static_cast<long long>(s.truncated()));
   json.field("receive_errors", static_cast<long long>(s.receive_errors()));

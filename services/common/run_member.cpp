@@ -12,6 +12,7 @@
 
 #include "command_line.hpp"
 #include "dds_options.hpp"
+#include "secure_files.hpp"
 #include "smcpc/transport/factory.hpp"
 #include "stop_signal.hpp"
 #include "wall_clock.hpp"
@@ -43,6 +44,7 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
     outside_.name = name;
     outside_.id = std::string(runtime::process_kind_name(kind)) + "/" + name;
     outside_.vendor = scenario.transport.vendor;
+    outside_.writes = {bus::Topic::status};
     // Boards the topology does not group: read every partition of what a
     // gateway reads, and keep what is for these boards.
     const auto every = runtime::every_partition(topology_);
@@ -69,6 +71,9 @@ RunMember::RunMember(const config::Scenario& scenario, runtime::ProcessKind kind
   }
   auto options = dds_options(scenario);
   options.routes = routes_of(topology_, *self_);
+  options.writes = {};
+  for (const bus::Topic t : self_->writes) options.writes[bus::index(t)] = true;
+  apply_security(scenario, self_->id, options);
   dds_ = transport::make_dds_bus(vendor, options);
   queued_ = std::make_unique<runtime::QueuedBus>(*dds_, scenario.agents.size());
   status_.process = self_->id;
@@ -148,6 +153,30 @@ void RunMember::write_clock_json(runtime::JsonWriter& json) const {
   json.end_object();
 }
 
+// Under DDS Security a peer that never appears is most often one that
+// cannot authenticate: another vendor (whose handshake with this one fails
+// for some pairs of participants), or files of another security directory.
+std::string RunMember::secure_start_hint() const {
+  if (!dds_->options().security) return "";
+  return " (under transport.security: is every process on " + dds_->vendor() +
+         ", and do all use the same `smcpc security init` directory? "
+         "docs/security.md#mixed-vendors)";
+}
+
+void RunMember::write_dds_json(runtime::JsonWriter& json) const {
+  json.key("dds").begin_object();
+  json.field("vendor", dds_->vendor());
+  json.field("secure", dds_->options().security.has_value());
+  json.field("dropped_samples", static_cast<long long>(dds_->drops().total()));
+  json.field("unsent", static_cast<long long>(dds_->unrouted()));
+  if (const auto rejected = dds_->rejected_participants()) {
+    json.field("rejected_participants", static_cast<long long>(*rejected));
+  } else {
+    json.key("rejected_participants").null();
+  }
+  json.end_object();
+}
+
 // The participant first: its delivery threads call into the queue.
 //
 // Fast DDS 2.9 can hang while it deletes a writer (its heartbeat thread
@@ -208,8 +237,8 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
     if (now >= deadline) {
       throw std::runtime_error(fmt::format(
           "{}: the other processes of the run did not all appear within launch.start_timeout = {} "
-          "s: {}",
-          self_->id, scenario_.launch.start_timeout, missing));
+          "s: {}{}",
+          self_->id, scenario_.launch.start_timeout, missing, secure_start_hint()));
     }
     if (now >= next_report) {
       spdlog::warn("{}: waiting for the other processes of the run: {}", self_->id, missing);
@@ -235,8 +264,8 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
     const auto now = Clock::now();
     if (now >= deadline) {
       throw std::runtime_error(fmt::format(
-          "{}: not every process of the run was ready within launch.start_timeout = {} s: {}",
-          self_->id, scenario_.launch.start_timeout, missing));
+          "{}: not every process of the run was ready within launch.start_timeout = {} s: {}{}",
+          self_->id, scenario_.launch.start_timeout, missing, secure_start_hint()));
     }
     if (now >= next_report) {
       spdlog::warn("{}: matched; waiting for the others to be ready: {}", self_->id, missing);

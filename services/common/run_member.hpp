@@ -86,6 +86,11 @@ class RunMember {
   /// bound, the largest |offset| less its bound seen (what the offset was at
   /// least, at worst) and how many estimates there were.
   void write_clock_json(runtime::JsonWriter& json) const;
+  /// "dds": the vendor, whether DDS Security is on, the samples dropped as
+  /// malformed, those not sent (a topic or partition without a writer) and,
+  /// where the vendor reports it, the participants DDS Security refused
+  /// (null otherwise).
+  void write_dds_json(runtime::JsonWriter& json) const;
 
   /// Before leaving: waits (bounded) until every sample written so far is
   /// acknowledged; logs when not.
@@ -96,6 +101,7 @@ class RunMember {
   void mark_finished() { finished_ = true; }
 
  private:
+  std::string secure_start_hint() const;
   bool finished_ = false;
   const config::Scenario& scenario_;
   runtime::Topology topology_;

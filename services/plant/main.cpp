@@ -19,6 +19,7 @@
 
 #include "daemon.hpp"
 #include "daemon_args.hpp"
+#include "device_keys.hpp"
 #include "device_service.hpp"
 #include "frame_arrivals.hpp"
 #include "lockstep_wait.hpp"
@@ -231,6 +232,7 @@ class Plant final : public service::Daemon {
       o.agents.push_back(static_cast<std::uint16_t>(i));
     }
     o.takes = {Model::kTakes};
+    o.keys = service::device_keys(scenario);
     // Realtime: a lost frame is simply missing.
     o.reliable = scenario.timing.clock == config::Clock::lockstep;
     o.max_resends = service::max_resends(scenario);
@@ -274,6 +276,7 @@ void Plant<Model>::finish(const service::StepsRun& run, const service::StepClock
       stats, kProgram, advanced_, run.reason, link_, [&](runtime::JsonWriter& json) {
         clock.write_json(json);
         member_.write_clock_json(json);
+        member_.write_dds_json(json);
         // Periods without a valve frame: that ABS's valves stayed closed (a
         // gateway down, frames lost).
         json.key("missing_steps").begin_object();

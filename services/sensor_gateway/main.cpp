@@ -10,6 +10,7 @@
 
 #include "daemon.hpp"
 #include "daemon_args.hpp"
+#include "device_keys.hpp"
 #include "device_service.hpp"
 #include "frame_arrivals.hpp"
 #include "lockstep_wait.hpp"
@@ -83,6 +84,7 @@ class SensorGateway final : public service::Daemon {
     o.name = "sensor_gateway.link";
     for (const auto& a : agents) o.agents.push_back(static_cast<std::uint16_t>(a.agent));
     o.takes = {devices::FrameType::pose};
+    o.keys = service::device_keys(scenario);
     // Lockstep: acked, so that a lost frame is resent.
     o.reliable = scenario.timing.clock == config::Clock::lockstep;
     o.max_resends = service::max_resends(scenario);
@@ -113,6 +115,7 @@ void SensorGateway::finish(const service::StepsRun& run, const service::StepCloc
   service::write_stats(stats, kProgram, run.ran, run.reason, link_, [&](runtime::JsonWriter& json) {
     clock.write_json(json);
     member_.write_clock_json(json);
+    member_.write_dds_json(json);
     json.field("published", published_);
     json.field("missing", missing);
     json.key("pose_frames").begin_object();

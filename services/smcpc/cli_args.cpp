@@ -83,10 +83,26 @@ Commands declare_commands(CLI::App& app, Args& a) {
       "docs/configuration.md, or JSON.");
   c.schema->add_flag("--json", a.json, "print JSON instead of the Markdown table");
 
+  c.security = app.add_subcommand(
+      "security",
+      "DDS Security for a scenario's processes (docs/security.md): smcpc security init.");
+  c.security->require_subcommand(1);
+  c.security_init = c.security->add_subcommand(
+      "init",
+      "Makes, with OpenSSL, what transport.security needs for every process of the scenario: a "
+      "CA, a certificate and key per process, the governance document (authentication, access "
+      "control and encryption on) and per process a signed permissions document that allows "
+      "exactly the topics and partitions it uses.");
+  add_config(*c.security_init, a);
+  add_out(*c.security_init, a,
+          "the directory to write (created; refused if it holds a CA already)");
+  c.security_init->get_option("--out")->required();
+  add_set(*c.security_init, a);
+
   c.help = app.add_subcommand("help", "Prints this help, or a command's: smcpc help COMMAND.");
   c.help->allow_extras();
 
-  for (CLI::App* cmd : {c.simulate, c.launch, c.explain, c.schema}) {
+  for (CLI::App* cmd : {c.simulate, c.launch, c.explain, c.schema, c.security_init}) {
     service::add_common_options(*cmd, a.log);
   }
   return c;

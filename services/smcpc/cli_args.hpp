@@ -32,6 +32,8 @@ struct Commands {
   CLI::App* launch = nullptr;
   CLI::App* explain = nullptr;
   CLI::App* schema = nullptr;
+  CLI::App* security = nullptr;       ///< `smcpc security`, which needs a subcommand:
+  CLI::App* security_init = nullptr;  ///< `smcpc security init`
   CLI::App* help = nullptr;
 };
 Commands declare_commands(CLI::App& app, Args& args);

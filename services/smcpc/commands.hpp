@@ -13,6 +13,8 @@ namespace smcpc::cli {
 int run_simulate(const Args& args);
 int run_explain(const Args& args);
 int run_launch(Args args);
+/// Writes the DDS Security files of every process of the scenario into --out.
+int run_security_init(const Args& args);
 /// Prints every scenario key: docs/configuration.md's table, or JSON.
 int run_schema(bool json);
 

@@ -22,11 +22,14 @@
 #include "child_spec.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "dds_options.hpp"
+#include "device_keys.hpp"
 #include "lan.hpp"
 #include "launch_plan.hpp"
 #include "load_scenario.hpp"
 #include "other_runs.hpp"
 #include "run_outputs.hpp"
+#include "secure_files.hpp"
 #include "shm_leftovers.hpp"
 #include "smcpc/runtime/topology.hpp"
 #include "smcpc/transport/factory.hpp"
@@ -217,6 +220,29 @@ void name_other_runs(const config::Scenario& scenario, const std::string& vendor
   }
 }
 
+// The device keys and this host's processes' DDS Security files, read and
+// checked before anything starts (each process reads them again).
+bool secrets_usable(const config::Scenario& scenario,
+                    const std::vector<const runtime::ProcessPlan*>& here, const std::string& run,
+                    spdlog::logger& log) {
+  try {
+    if (service::device_keys(scenario).empty()) {
+      log.info(
+          "the device links are not authenticated (no devices.keys): anything that reaches their "
+          "UDP ports can send valve and pose frames");
+    }
+    for (const auto* p : here) {
+      auto options = service::dds_options(scenario);
+      options.run = run;
+      service::apply_security(scenario, p->id, options);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "smcpc launch: " << e.what() << '\n';
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int run_launch(Args args) {
@@ -247,6 +273,7 @@ int run_launch(Args args) {
   auto overrides = args.overrides;
   const std::string run = run_id_of(*scenario, !share.elsewhere.empty());
   if (scenario->transport.run_id.empty()) overrides.push_back("transport.run_id=" + run);
+  if (!secrets_usable(*scenario, share.here, run, *log)) return service::kExitUsage;
   const launch::LaunchRequest request{own_directory(), scenario->source, overrides,
                                       args.out ? *args.out : "out/" + scenario->name,
                                       args.clock_skew};

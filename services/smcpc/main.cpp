@@ -1,4 +1,4 @@
-// smcpc: the command-line interface (simulate, launch, explain, schema).
+// smcpc: the command-line interface (simulate, launch, explain, schema, security).
 
 #include <algorithm>
 #include <exception>
@@ -49,7 +49,7 @@ int run(int argc, char** argv) {
                               [&](const CLI::App* c) { return c->get_name() == argv[1]; });
   if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "smcpc: unknown command '" << argv[1]
-              << "' (commands: simulate, launch, explain, schema, help)\n";
+              << "' (commands: simulate, launch, explain, schema, security, help)\n";
     return service::kExitUsage;
   }
   if (const int code = service::parse_command_line(app, argc, argv); code >= 0) return code;
@@ -59,6 +59,7 @@ int run(int argc, char** argv) {
   if (cmd.explain->parsed()) return cli::run_explain(args);
   if (cmd.launch->parsed()) return cli::run_launch(args);
   if (cmd.schema->parsed()) return cli::run_schema(args.json);
+  if (cmd.security_init->parsed()) return cli::run_security_init(args);
   return service::kExitUsage;  // require_subcommand(1) makes this unreachable
 }
 

@@ -4,6 +4,8 @@
 #include <thread>
 
 #include "dds_options.hpp"
+#include "secure_files.hpp"
+#include "security_plan.hpp"
 #include "smcpc/transport/factory.hpp"
 
 namespace smcpc::cli {
@@ -13,6 +15,8 @@ LiveRuns find_other_runs(const config::Scenario& scenario, const std::string& ve
   auto options = service::dds_options(scenario);
   options.run.clear();
   options.watch_every_run = true;
+  options.writes = {};  // it only listens
+  service::apply_security(scenario, service::kLauncherSlot, options);
   std::mutex mutex;
   LiveRuns seen;
   {

@@ -4,6 +4,11 @@
 //   transport_pingpong --vendor V --domain D --role pong [--seconds S] [--delivery waitset]
 //   transport_pingpong --vendor V --domain D --role ping --mode rtt [--count N]
 //   transport_pingpong --vendor V --domain D --role ping --mode throughput [--count N]
+//   transport_pingpong --domain D --make-security DIR
+//
+// --make-security writes a DDS Security directory (lib/security) with two
+// identities, ping and pong, each granted every topic in the default
+// partition; --security DIR then runs either role with its identity.
 //
 // rtt: ping publishes a PoseSample, pong answers with a pose-sized
 // ActuationSample of the same step, and the next ping leaves from the
@@ -23,6 +28,7 @@
 #include <vector>
 
 #include "ping_chain.hpp"
+#include "smcpc/security/security_dir.hpp"
 #include "smcpc/transport/factory.hpp"
 
 namespace {
@@ -36,7 +42,24 @@ struct Args {
   int domain = 0, count = 5000;
   double seconds = 60;
   bool waitset = false;  // --delivery waitset|listener
+  std::string make_security, security;
 };
+
+int make_security(const Args& a) {
+  security::Plan plan;
+  plan.domain_id = a.domain;
+  for (const char* role : {"ping", "pong"}) {
+    security::Member m;
+    m.id = role;
+    for (transport::Topic t : bus::kTopics) {
+      m.publish.push_back({std::string(transport::topic_name(t)), {}});
+      m.subscribe.push_back({std::string(transport::topic_name(t)), {}});
+    }
+    plan.members.push_back(std::move(m));
+  }
+  security::write_security_dir(plan, a.make_security);
+  return 0;
+}
 
 bool matched(transport::DdsBus& bus, transport::Topic out, transport::Topic in) {
   return bus.wait_for_readers(out, 1, 30s) && bus.wait_for_writers(in, 1, 30s);
@@ -130,9 +153,25 @@ int main(int argc, char** argv) {
       a.seconds = std::atof(v.c_str());
     else if (k == "--delivery")
       a.waitset = v == "waitset";
+    else if (k == "--make-security")
+      a.make_security = v;
+    else if (k == "--security")
+      a.security = v;
   }
   transport::DdsOptions o;
   o.domain_id = a.domain;
+  try {
+    if (!a.make_security.empty()) return make_security(a);
+    if (!a.security.empty()) {
+      const auto f = security::identity_files(a.security, a.role);
+      o.security = transport::SecurityFiles{f.identity_ca.string(), f.identity_certificate.string(),
+                                            f.private_key.string(), f.permissions_ca.string(),
+                                            f.governance.string(),  f.permissions.string()};
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "transport_pingpong: %s\n", e.what());
+    return 1;
+  }
   o.delivery = a.waitset ? transport::Delivery::waitset : transport::Delivery::listener;
   o.qos = transport::QosPolicy::defaults(
       std::max(16, a.mode == "throughput" || a.role == "pong" ? 200000 : 16));

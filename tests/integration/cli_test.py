@@ -201,6 +201,8 @@ class Synopses(unittest.TestCase):
                 if words[1] in ("help",):
                     continue
                 argv = [SMCPC, words[1]]
+                if words[1] == "security":  # a command of subcommands
+                    argv.append(words[2])
             else:
                 argv = [os.path.join(bin_dir, words[0])]
             named = set(re.findall(r"(?<![\w-])--[a-z][a-z-]*", line))

@@ -44,3 +44,8 @@ foreach(pub ${_vendors})
                        ENVIRONMENT "${_probe_env}")
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+
+# Publishes forged commands into a run (tests/e2e/secure_test.py).
+add_executable(transport_intruder intruder.cpp)
+target_link_libraries(transport_intruder PRIVATE smcpc_transport smcpc_scenario_transport
+                                         smcpc_warnings)

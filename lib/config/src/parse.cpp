@@ -129,6 +129,9 @@ class Parser {
       }
     }
     read_transport_network(*m, transport);
+    if (const Cursor* c = m->get(schema_at("transport.security"))) {
+      read_security(*c, transport);
+    }
     if (const Cursor* c = m->get(schema_at("transport.qos"))) {
       read_qos(*c, transport.qos);
     }
@@ -168,6 +171,31 @@ class Parser {
         }
       }
       if (lan_only(*c, "transport.peers")) transport.peers = std::move(peers);
+    }
+  }
+
+  // transport.security: the directory; its contents are checked by the
+  // process that uses it (services/common/secure_files.hpp).
+  void read_security(const Cursor& at, Transport& transport) {
+    const std::optional<MapView> m = r_.map(at, schema_at("transport.security"));
+    if (!m) return;
+    constexpr const SchemaEntry& dir = schema_at("transport.security.dir");
+    if (const Cursor* c = m->get(dir)) {
+      if (!c->node.IsScalar() || c->node.Scalar().empty()) {
+        r_.fail(*c, "expected the directory that `smcpc security init` made, got " +
+                        Reader::describe(c->node));
+        return;
+      }
+      transport.security_dir = c->node.Scalar();
+      transport.security_mark = r_.mark(at);
+    }
+    // DDS Security names its domains 0..230 in Cyclone's documents.
+    constexpr int kMostSecureDomain = 230;
+    if (transport.domain_id > kMostSecureDomain) {
+      r_.fail(at, "expected transport.domain_id at most " + std::to_string(kMostSecureDomain) +
+                      " with transport.security (Cyclone DDS's security documents take domain "
+                      "ids 0..230), got " +
+                      std::to_string(transport.domain_id));
     }
   }
 

@@ -143,6 +143,14 @@ void read_devices(Reader& r, const Cursor& at, ParsedScenario& out) {
   check_ports_differ(r, devices, plant, sensor);
   r.read(*m, schema_at("devices.fail_safe_steps"), devices.fail_safe_steps);
   r.read(*m, schema_at("devices.resend_timeout"), devices.resend_timeout);
+  if (const Cursor* c = m->get(schema_at("devices.keys"))) {
+    if (!c->node.IsScalar() || c->node.Scalar().empty()) {
+      r.fail(*c, "expected the path of a device key file, got " + Reader::describe(c->node));
+    } else {
+      devices.keys = c->node.Scalar();
+      devices.keys_mark = r.mark(*c);
+    }
+  }
   constexpr const SchemaEntry& gateways = schema_at("devices.actuator_gateways");
   if (const Cursor* c = m->get(gateways)) {
     out.devices.gateways_given = true;

@@ -59,6 +59,26 @@ std::vector<std::string> process_names(const Scenario& s) {
   return names;
 }
 
+namespace {
+
+// Secure runs that mix the vendors do not work with Debian's two: between
+// Fast DDS 2.9 and Cyclone DDS 0.10 the handshake fails for some pairs of
+// participants (docs/security.md#mixed-vendors). Refused, not left to time
+// out.
+void refuse_mixed_secure(Reader& r, const Cursor& vendors, const Scenario& s) {
+  for (const auto& [process, vendor] : s.launch.vendors) {
+    if (vendor == s.transport.vendor) continue;
+    r.fail(vendors, "expected one DDS vendor for every process with transport.security, got " +
+                        process + " on " + vendor + " and transport.vendor " + s.transport.vendor +
+                        ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication "
+                        "handshake fails for some pairs of participants, so a secure mixed run "
+                        "never starts (docs/security.md#mixed-vendors)");
+    return;
+  }
+}
+
+}  // namespace
+
 void read_launch_sections(Reader& r, const Cursor* hosts, const Cursor* launch,
                           ParsedScenario& out) {
   Scenario& s = out.scenario;
@@ -76,6 +96,7 @@ void read_launch_sections(Reader& r, const Cursor* hosts, const Cursor* launch,
         }
       }
     }
+    if (!s.transport.security_dir.empty()) refuse_mixed_secure(r, *c, s);
   }
   constexpr const SchemaEntry& restart = schema_at("launch.restart");
   if (const Cursor* c = m->get(restart)) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -27,8 +28,17 @@ std::vector<FrameType> receiver_types(const FrameLinkOptions& o) {
   return types;
 }
 
+// Keyed: from the wall clock in ms (wraps every 49.7 days; RFC 1982 keeps
+// it newer than an earlier life's for 24.8 days of frames at one per ms).
+std::uint32_t first_sequence(const FrameLinkOptions& o) {
+  if (o.keys.empty()) return 0;
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::system_clock::now().time_since_epoch());
+  return static_cast<std::uint32_t>(ms.count());
+}
+
 ReliableSenderOptions sender_options(const FrameLinkOptions& o) {
-  return {o.name, o.reliable, o.resend_timeout, o.max_resends};
+  return {o.name, o.reliable, o.resend_timeout, o.max_resends, first_sequence(o)};
 }
 
 }  // namespace
@@ -39,12 +49,20 @@ FrameLink::FrameLink(UdpSocket socket, FrameLinkOptions options, FrameHandler on
       receiver_(options_.name, options_.agents, receiver_types(options_)),
       sender_(sender_options(options_)),
       on_frame_(std::move(on_frame)),
-      ack_sequences_(options_.agents.size(), 0),
+      ack_sequences_(options_.agents.size(), first_sequence(options_)),
       senders_(options_.agents.size()) {
   if (options_.max_batch == 0) {
     throw std::invalid_argument("FrameLink '" + options_.name + "': max_batch must be > 0");
   }
   if (!on_frame_) on_frame_ = [](const Frame&, const Ipv4Endpoint&) {};
+  if (!options_.keys.empty()) {
+    for (const std::uint16_t a : options_.agents) {
+      if (options_.keys.of(a) == nullptr) {
+        throw std::invalid_argument("FrameLink '" + options_.name + "': no key for agent " +
+                                    std::to_string(a));
+      }
+    }
+  }
 }
 
 void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from) {
@@ -56,22 +74,35 @@ void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4
   if (it == options_.agents.end()) return;
   auto& sender = senders_[static_cast<std::size_t>(it - options_.agents.begin())]
                          [static_cast<std::size_t>(type) - 1];
+  const bool keyed = !options_.keys.empty();
   if (sender && *sender != from) {
-    receiver_.reset_sequences(h.agent, type);
+    // Authenticated senders never restart their sequences (they start from
+    // the wall clock): keeping ours is what keeps a replay out.
+    if (!keyed) receiver_.reset_sequences(h.agent, type);
     auto log = spdlog::get(options_.name);
     (log ? log : spdlog::default_logger())
-        ->info("{}: agent {} step {}: {} frames now come from {} (was {}): sequences restart",
+        ->info("{}: agent {} step {}: {} frames now come from {} (was {}): sequences {}",
                options_.name, h.agent, h.step,
                type == FrameType::valve  ? "valve"
                : type == FrameType::pose ? "pose"
                : type == FrameType::ack  ? "ack"
                                          : "wrench",
-               to_string(from), to_string(*sender));
+               to_string(from), to_string(*sender), keyed ? "kept (authenticated)" : "restart");
   }
   sender = from;
 }
 
 bool FrameLink::transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to) {
+  if (!options_.keys.empty()) {
+    // Every agent sent about has a key (checked in the constructor for the
+    // served ones; the senders send only about those).
+    const FrameKey* key = options_.keys.of(header_agent(bytes));
+    if (key == nullptr || bytes.size() > kMaxFrameSize) return false;
+    std::copy(bytes.begin(), bytes.end(), sealed_.begin());
+    const FrameMac mac = frame_mac(*key, bytes);
+    std::copy(mac.begin(), mac.end(), sealed_.begin() + static_cast<std::ptrdiff_t>(bytes.size()));
+    bytes = std::span<const std::uint8_t>(sealed_.data(), bytes.size() + kMacSize);
+  }
   if (loss_ && loss_(bytes)) {
     ++injected_losses_;
     return true;  // gone on the "wire", as far as the sender can tell
@@ -131,7 +162,15 @@ std::size_t FrameLink::pump(std::chrono::nanoseconds wait) {
     const auto d = socket_.receive(buffer, w);
     if (!d) break;
     ++received;
-    const std::span<const std::uint8_t> datagram(buffer.data(), d->size);
+    std::span<const std::uint8_t> datagram(buffer.data(), d->size);
+    if (!options_.keys.empty()) {
+      const auto frame = verified_frame(options_.keys, datagram);
+      if (!frame) {
+        receiver_.reject(RejectReason::bad_mac);
+        continue;
+      }
+      datagram = *frame;
+    }
     follow_sender(datagram, d->from);
     const Reception r = receiver_.accept(datagram);
     if (!r.frame) continue;  // dropped and counted by the receiver

@@ -12,7 +12,7 @@ namespace {
 
 static_assert(static_cast<std::size_t>(RejectReason::out_of_range) + 1 == kFrameErrors,
               "RejectReason starts with the FrameError values, in the same order");
-static_assert(static_cast<std::size_t>(RejectReason::stale) + 1 == kRejectReasons);
+static_assert(static_cast<std::size_t>(RejectReason::bad_mac) + 1 == kRejectReasons);
 
 constexpr auto kLogInterval = std::chrono::seconds(1);
 
@@ -46,6 +46,8 @@ std::string_view reject_reason_name(RejectReason reason) noexcept {
       return "duplicate";
     case RejectReason::stale:
       return "stale";
+    case RejectReason::bad_mac:
+      return "bad_mac";
     default:
       return "unknown";
   }
@@ -127,6 +129,10 @@ Reception FrameReceiver::drop(RejectReason reason, std::optional<FrameHeader> he
   // only once a second has passed since that reason's last line.
   if (!t.last_line || now - *t.last_line >= kLogInterval) write_line(reason, t, now);
   return Reception{Disposition::drop, std::nullopt, reason};
+}
+
+void FrameReceiver::reject(RejectReason reason, Clock::time_point now) {
+  drop(reason, std::nullopt, now);
 }
 
 void FrameReceiver::write_line(RejectReason reason, Tally& t, Clock::time_point now) {

@@ -49,6 +49,7 @@ ReliableSender::Entry& ReliableSender::entry(std::uint16_t agent, FrameType type
   Entry e;
   e.agent = agent;
   e.type = type;
+  e.next_sequence = options_.first_sequence;
   entries_.push_back(e);
   return entries_.back();
 }

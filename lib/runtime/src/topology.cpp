@@ -148,9 +148,11 @@ Topology plan_topology(const config::Scenario& s) {
 
 std::vector<MatchExpectation> expected_matches(const Topology& t, const ProcessPlan& p) {
   std::vector<MatchExpectation> out;
-  const int participants = static_cast<int>(t.processes.size());
   auto reads = [](const ProcessPlan& q, Topic k) {
     return std::find(q.reads.begin(), q.reads.end(), k) != q.reads.end();
+  };
+  auto writes = [](const ProcessPlan& q, Topic k) {
+    return std::find(q.writes.begin(), q.writes.end(), k) != q.writes.end();
   };
   auto part = [](const ProcessPlan& q, Topic k) -> const PartitionPlan& {
     return q.partitions[static_cast<std::size_t>(k)];
@@ -172,7 +174,9 @@ std::vector<MatchExpectation> expected_matches(const Topology& t, const ProcessP
   }
   for (Topic r : p.reads) {
     if (!routed(r)) {
-      out.push_back({r, false, participants});
+      int writers = 0;
+      for (const auto& q : t.processes) writers += writes(q, r);
+      out.push_back({r, false, writers});
       continue;
     }
     int writers = 0;

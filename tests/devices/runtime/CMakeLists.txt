@@ -7,6 +7,7 @@ add_executable(devices_runtime_tests
   closed_loop_udp_test.cpp
   discrete_devices_test.cpp
   frame_link_test.cpp
+  frame_mac_test.cpp
   sensor_gateway_test.cpp
   simulate_table_test.cpp
   table_plant_core_test.cpp

@@ -77,6 +77,10 @@ TEST(Topology, EachProcessWaitsForEveryReaderOfWhatItWritesAndEveryWriter) {
   EXPECT_EQ(expected(plant, Topic::status, true), n);   // everyone reads status
   EXPECT_EQ(expected(plant, Topic::status, false), n);  // every participant writes it
   EXPECT_EQ(expected(plant, Topic::pose, false), -1);   // it reads no pose
+  // A process has writers of what it publishes only: the recorder's truth
+  // reader matches the plant's writer and nobody else's.
+  const auto recorder = expected_matches(t, *t.find(ProcessKind::recorder, "recorder"));
+  EXPECT_EQ(expected(recorder, Topic::truth, false), 1);
   // Routed topics count per partition: cloud-b's predictions are read by
   // cloud-a only (abs3's neighbours are both on cloud-a), its commands by
   // abs3's gateway only, and its pose reader matches the sensor gateway's

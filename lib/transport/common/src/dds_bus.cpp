@@ -27,6 +27,11 @@ DdsBus::DdsBus(std::string vendor, DdsOptions options)
   }
 }
 
+std::string_view DdsBus::dds_topic_name(Topic topic) const {
+  const std::string& given = options_.topic_names[static_cast<std::size_t>(topic)];
+  return given.empty() ? topic_name(topic) : std::string_view(given);
+}
+
 std::string run_partition(const std::string& run, const std::string& partition) {
   if (run.empty()) return partition;
   const std::string base = "smcpc/run/" + run;
@@ -51,6 +56,7 @@ std::vector<std::string> in_run(const DdsOptions& o, std::vector<std::string> pa
 }  // namespace
 
 std::vector<std::string> DdsBus::writer_partitions(Topic topic) const {
+  if (!options_.writes[static_cast<std::size_t>(topic)]) return {};
   const auto& r = options_.routes[static_cast<std::size_t>(topic)];
   if (r.routed()) {
     // In writer order: writer_of_agent_ holds indices into it.
@@ -73,6 +79,15 @@ void DdsBus::note_unrouted(Topic topic, std::uint32_t agent) {
         "[transport.{}] not sent: a '{}' sample about agent {}, whose partition this process has "
         "no writer in ({} such samples in all)",
         vendor_, bus::topic_key(topic), agent, unrouted_.total());
+  }
+}
+
+void DdsBus::note_unwritten(Topic topic) {
+  if (unrouted_.tick() != 0) {
+    spdlog::error(
+        "[transport.{}] not sent: a '{}' sample, a topic this process does not write ({} unsent "
+        "samples in all)",
+        vendor_, bus::topic_key(topic), unrouted_.total());
   }
 }
 

@@ -31,7 +31,8 @@ std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options) {
 CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)
     : ImplementWrites("cyclonedds", options),
       participant_(std::make_unique<cyclonedds::Participant>(
-          options.domain_id, options.loopback_only, cyclonedds_config(options.lan))),
+          options.domain_id, options.loopback_only, cyclonedds_config(options.lan),
+          options.security)),
       write_failure_log_(std::make_unique<RateLimiter>()),
       delivery_error_log_(std::make_unique<RateLimiter>()),
       qos_log_(std::make_unique<RateLimiter>()) {
@@ -59,17 +60,29 @@ CycloneDdsBus::~CycloneDdsBus() {
   participant_->close();
 }
 
+// At the first writer or reader of the topic: under DDS Security Cyclone
+// refuses to create a topic the permissions grant neither way.
+void CycloneDdsBus::ensure_topic(Topic t) {
+  if (topics_[index(t)] > 0) return;
+  const dds_topic_descriptor_t* descriptor = nullptr;
+  bus::visit_topic(t, [&]<typename T>(std::type_identity<T>) {
+    descriptor = cyclonedds::WireTraits<T>::descriptor();
+  });
+  const auto qos = cyclonedds::make_qos(t, options().qos[t]);
+  const std::string name(dds_topic_name(t));
+  topics_[index(t)] = cyclonedds::check(
+      dds_create_topic(participant_->handle(), descriptor, name.c_str(), qos.get(), nullptr),
+      cyclonedds::cannot("create topic", t));
+}
+
 template <typename T>
 void CycloneDdsBus::create_writer(const DdsOptions& options) {
-  using Traits = cyclonedds::WireTraits<T>;
   const Topic t = T::kTopic;
+  const auto partitions = writer_partitions(t);
+  if (partitions.empty()) return;
+  ensure_topic(t);
   const auto qos = cyclonedds::make_qos(t, options.qos[t]);
-  const std::string name(topic_name(t));
-  topics_[index(t)] =
-      cyclonedds::check(dds_create_topic(participant_->handle(), Traits::descriptor(), name.c_str(),
-                                         qos.get(), nullptr),
-                        cyclonedds::cannot("create topic", t));
-  for (const auto& partition : writer_partitions(t)) {
+  for (const auto& partition : partitions) {
     // A partition is a publisher's QoS: a publisher per routed writer.
     dds_entity_t parent = participant_->handle();
     if (!partition.empty()) {

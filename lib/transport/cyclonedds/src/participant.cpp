@@ -4,6 +4,8 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace smcpc::transport::cyclonedds {
 namespace {
@@ -60,6 +62,30 @@ void release_domain(int id) {
   }
 }
 
+// The builtin plugins (Debian's libddsc0 ships them; found by their bare
+// library names) and their files, as participant QoS properties.
+void add_security(dds_qos_t* qos, const SecurityFiles& files) {
+  auto file = [](const std::string& path) { return "file://" + path; };
+  const std::pair<const char*, std::string> kv[] = {
+      {"dds.sec.auth.library.path", "dds_security_auth"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.auth.identity_ca", file(files.identity_ca)},
+      {"dds.sec.auth.identity_certificate", file(files.identity_certificate)},
+      {"dds.sec.auth.private_key", file(files.private_key)},
+      {"dds.sec.access.library.path", "dds_security_ac"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.access.permissions_ca", file(files.permissions_ca)},
+      {"dds.sec.access.governance", file(files.governance)},
+      {"dds.sec.access.permissions", file(files.permissions)},
+      {"dds.sec.crypto.library.path", "dds_security_crypto"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+  };
+  for (const auto& [name, value] : kv) dds_qset_prop(qos, name, value.c_str());
+}
+
 }  // namespace
 
 std::string error_text(const std::string& what, dds_return_t rc) {
@@ -71,7 +97,8 @@ dds_return_t check(dds_return_t rc, const std::string& what) {
   return rc;
 }
 
-Participant::Participant(int domain_id, bool loopback_only, const std::string& config)
+Participant::Participant(int domain_id, bool loopback_only, const std::string& config,
+                         const std::optional<SecurityFiles>& security)
     : domain_id_(domain_id) {
   if (domain_id < 0 || domain_id > kMaxDomainId) {
     throw std::invalid_argument("cyclonedds: domain id " + std::to_string(domain_id) +
@@ -83,12 +110,22 @@ Participant::Participant(int domain_id, bool loopback_only, const std::string& c
     acquire_domain(domain_id, config);
     holds_domain_ = true;
   }
+  dds_qos_t* qos = nullptr;
+  if (security) {
+    qos = dds_create_qos();
+    add_security(qos, *security);
+  }
   const dds_entity_t pp =
-      dds_create_participant(static_cast<dds_domainid_t>(domain_id), nullptr, nullptr);
+      dds_create_participant(static_cast<dds_domainid_t>(domain_id), qos, nullptr);
+  if (qos != nullptr) dds_delete_qos(qos);
   if (pp < 0) {
     close();
-    throw std::runtime_error(error_text(
-        "cyclonedds: cannot create participant on domain " + std::to_string(domain_id), pp));
+    throw std::runtime_error(
+        error_text("cyclonedds: cannot create participant on domain " + std::to_string(domain_id) +
+                       (security ? " with DDS Security (its files: " + security->permissions +
+                                       " and the others beside it; Cyclone's log says which failed)"
+                                 : std::string()),
+                   pp));
   }
   participant_ = pp;
 }

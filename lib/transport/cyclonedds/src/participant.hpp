@@ -4,7 +4,10 @@
 
 #include <dds/dds.h>
 
+#include <optional>
 #include <string>
+
+#include "smcpc/transport/dds_bus.hpp"
 
 namespace smcpc::transport::cyclonedds {
 
@@ -22,8 +25,10 @@ dds_return_t check(dds_return_t rc, const std::string& what);
 /// of them.
 class Participant {
  public:
-  /// Throws std::invalid_argument for a domain id outside 0..232.
-  Participant(int domain_id, bool loopback_only, const std::string& config);
+  /// Throws std::invalid_argument for a domain id outside 0..232. With
+  /// `security`, the participant's QoS carries the DDS Security properties.
+  Participant(int domain_id, bool loopback_only, const std::string& config,
+              const std::optional<SecurityFiles>& security = std::nullopt);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -89,6 +89,7 @@ void CycloneDdsBus::open_reader(Topic topic) {
 template <typename T>
 void CycloneDdsBus::create_reader() {
   const Topic t = T::kTopic;
+  ensure_topic(t);
   const auto qos = cyclonedds::make_qos(t, options().qos[t]);
   const bool listen = options().delivery == Delivery::listener;
   dds_listener_t* listener = dds_create_listener(this);

@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -104,6 +105,23 @@ class DrainListener final : public dds::DataReaderListener {
   std::function<void(dds::DataReader*)> drain_;
 };
 
+// Counts the remote participants DDS Security turned away (logged once
+// each: a wrong CA, forged permissions, an expired certificate).
+class AuthenticationListener final : public dds::DomainParticipantListener {
+ public:
+  std::atomic<std::uint64_t> rejected{0};
+  void onParticipantAuthentication(
+      dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status !=
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
+      return;
+    }
+    const auto n = ++rejected;
+    spdlog::warn("[transport.fastdds] DDS Security refused a participant ({} in all)", n);
+  }
+};
+
 // One topic with its writers (one per partition written, DdsBus::
 // writer_partitions()) and, once subscribed, its reader.
 template <typename Domain>
@@ -123,8 +141,7 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
       throw std::invalid_argument("fastdds: domain_id " + std::to_string(options.domain_id) +
                                   " is outside 0..232");
     }
-    participant_ =
-        fastdds::create_participant(options.domain_id, options.loopback_only, options.lan);
+    participant_ = fastdds::create_participant(options, &authentication_);
     try {
       publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
       subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -163,6 +180,11 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
 
   std::uint64_t write_failures() const { return write_failures_.total(); }
 
+  std::optional<std::uint64_t> rejected_participants() const override {
+    if (!options().security) return std::nullopt;
+    return authentication_.rejected.load();
+  }
+
   bool flush(std::chrono::milliseconds timeout) override {
     const auto end = std::chrono::steady_clock::now() + timeout;
     bool all = true;
@@ -196,20 +218,35 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
   [[noreturn]] static void fail(const std::string& what) {
     throw std::runtime_error("fastdds: cannot create the " + what);
   }
+  // Under DDS Security the likeliest reason an endpoint is refused.
+  std::string permission_hint() const {
+    return options().security ? " (not granted by " + options().security->permissions + "?)" : "";
+  }
 
+  // The topic (and its type) at the first writer or reader: a bus creates
+  // only the topics it uses, as DDS Security permissions require.
   template <typename Domain>
-  void open(Endpoint<Domain>& e) {
+  void ensure_topic(Endpoint<Domain>& e) {
+    if (e.topic != nullptr) return;
     const Topic t = Domain::kTopic;
     dds::TypeSupport type(new typename Endpoint<Domain>::PubSub());
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       fail("type of " + std::string(topic_name(t)));
-    e.topic = participant_->create_topic(std::string(topic_name(t)), type.get_type_name(),
+    e.topic = participant_->create_topic(std::string(dds_topic_name(t)), type.get_type_name(),
                                          dds::TOPIC_QOS_DEFAULT);
     if (e.topic == nullptr) fail("topic " + std::string(topic_name(t)));
+  }
+
+  template <typename Domain>
+  void open(Endpoint<Domain>& e) {
+    const Topic t = Domain::kTopic;
+    const auto partitions = writer_partitions(t);
+    if (partitions.empty()) return;
+    ensure_topic(e);
     dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
     apply_qos(q, options().qos[t]);
     q.reliable_writer_qos().times.heartbeatPeriod = seconds(options().qos.heartbeat_s);
-    for (const auto& partition : writer_partitions(t)) {
+    for (const auto& partition : partitions) {
       // A partition is a publisher's QoS: a publisher per routed writer.
       dds::Publisher* publisher = publisher_;
       if (!partition.empty()) {
@@ -220,7 +257,7 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
       }
       dds::DataWriter* w =
           publisher->create_datawriter(e.topic, q, nullptr, dds::StatusMask::none());
-      if (w == nullptr) fail("writer of " + std::string(topic_name(t)));
+      if (w == nullptr) fail("writer of " + std::string(topic_name(t)) + permission_hint());
       e.writers.push_back(w);
     }
   }
@@ -244,6 +281,7 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
   template <typename Domain>
   void attach(Endpoint<Domain>& e) {
     const Topic t = Domain::kTopic;
+    ensure_topic(e);
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply_qos(q, options().qos[t]);
     auto drain = std::make_shared<Drain<typename Endpoint<Domain>::Wire, Domain>>(
@@ -253,11 +291,11 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
       e.listener = std::make_unique<DrainListener>([drain](dds::DataReader* r) { (*drain)(r); });
       e.reader = subscriber->create_datareader(e.topic, q, e.listener.get(),
                                                dds::StatusMask::data_available());
-      if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
+      if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)) + permission_hint());
       return;
     }
     e.reader = subscriber->create_datareader(e.topic, q, nullptr, dds::StatusMask::none());
-    if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)));
+    if (e.reader == nullptr) fail("reader of " + std::string(topic_name(t)) + permission_hint());
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     dds::DataReader* reader = e.reader;
     {
@@ -333,6 +371,8 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
     participant_ = nullptr;
   }
 
+  // Before the participant: it calls into this until deleted.
+  AuthenticationListener authentication_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

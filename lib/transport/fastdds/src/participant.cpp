@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "smcpc/transport/loopback_configs.hpp"
 #include "smcpc/transport/network_profiles.hpp"
@@ -65,10 +66,37 @@ std::string load_profile(const std::optional<LanOptions>& lan) {
   return name;
 }
 
+// The participant's listener gets no entity statuses: a participant
+// listener that took data_on_readers would take over every reader's
+// data_available. Authentication is not a status and still arrives.
+const eprosima::fastdds::dds::StatusMask kListenerMask = eprosima::fastdds::dds::StatusMask::none();
+
+// The builtin plugins and their files, as participant properties (Fast DDS
+// reads them when the participant is created). Paths are file:// URIs.
+void add_security(DomainParticipantQos& qos, const SecurityFiles& files) {
+  auto& props = qos.properties().properties();
+  auto file = [](const std::string& path) { return "file://" + path; };
+  const std::pair<const char*, std::string> kv[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.identity_ca)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.identity_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.permissions_ca)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", file(files.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : kv) props.emplace_back(name, value);
+}
+
 }  // namespace
 
-DomainParticipant* create_participant(int domain_id, bool loopback_only,
-                                      const std::optional<LanOptions>& lan) {
+DomainParticipant* create_participant(const DdsOptions& options,
+                                      eprosima::fastdds::dds::DomainParticipantListener* listener) {
+  const int domain_id = options.domain_id;
+  const bool loopback_only = options.loopback_only;
+  const auto& lan = options.lan;
   disable_intraprocess_delivery();
   auto* factory = DomainParticipantFactory::get_instance();
   const char* user_file = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
@@ -81,16 +109,22 @@ DomainParticipant* create_participant(int domain_id, bool loopback_only,
       throw std::runtime_error("fastdds: no participant profile '" + profile +
                                "' after loading it");
     }
-    p = factory->create_participant(domain_id, qos);
+    if (options.security) add_security(qos, *options.security);
+    p = factory->create_participant(domain_id, qos, listener, kListenerMask);
   } else {
     // The user's FASTRTPS_DEFAULT_PROFILES_FILE (or the library default) wins.
     factory->load_profiles();
-    p = factory->create_participant(domain_id, eprosima::fastdds::dds::PARTICIPANT_QOS_DEFAULT);
+    DomainParticipantQos qos = factory->get_default_participant_qos();
+    if (options.security) add_security(qos, *options.security);
+    p = factory->create_participant(domain_id, qos, listener, kListenerMask);
   }
   if (p == nullptr) {
     throw std::runtime_error(
         "fastdds: cannot create a participant on domain " + std::to_string(domain_id) +
-        (user_profiles ? std::string(" with FASTRTPS_DEFAULT_PROFILES_FILE=") + user_file : ""));
+        (user_profiles ? std::string(" with FASTRTPS_DEFAULT_PROFILES_FILE=") + user_file : "") +
+        (options.security ? " with DDS Security (its files: " + options.security->permissions +
+                                " and the others beside it; Fast DDS's log says which failed)"
+                          : std::string()));
   }
   return p;
 }

@@ -2,6 +2,7 @@
 // Creating a Fast DDS participant confined like every smcpc process.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <optional>
 
 #include "smcpc/transport/dds_bus.hpp"
@@ -13,7 +14,9 @@ namespace smcpc::transport::fastdds {
 /// profile "smcpc_loopback" (UDPv4 on 127.0.0.1, no shared memory), or with
 /// `lan` the profile made for that interface (network_profiles.hpp);
 /// otherwise the factory's default profile, the user's file included.
-eprosima::fastdds::dds::DomainParticipant* create_participant(int domain_id, bool loopback_only,
-                                                              const std::optional<LanOptions>& lan);
+/// `options.security` set: DDS Security on, with its files.
+/// `listener` (may be null) gets the participant's callbacks (all of them).
+eprosima::fastdds::dds::DomainParticipant* create_participant(
+    const DdsOptions& options, eprosima::fastdds::dds::DomainParticipantListener* listener);
 
 }  // namespace smcpc::transport::fastdds

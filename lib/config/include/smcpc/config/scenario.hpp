@@ -68,6 +68,10 @@ struct Transport {
   std::string interface;
   std::vector<std::string> peers;
   SourceMark interface_mark;  ///< where transport.interface was given, if it was
+  /// transport.security.dir as written (empty: no DDS Security); relative to
+  /// the scenario file's directory (security_dir() resolves it).
+  std::string security_dir;
+  SourceMark security_mark;  ///< where transport.security was given, if it was
   QosConfig qos;
 };
 
@@ -214,6 +218,10 @@ struct DevicesConfig {
                              schema_default_int("devices.sensor_gateway.port")};
   int fail_safe_steps = schema_default_int("devices.fail_safe_steps");
   double resend_timeout = schema_default_number("devices.resend_timeout");
+  /// devices.keys as written (empty: frames not authenticated); relative to
+  /// the scenario file's directory.
+  std::string keys;
+  SourceMark keys_mark;  ///< where devices.keys was given, if it was
   /// Empty: one gateway per agent, named after it. Given: every agent on
   /// exactly one, names unique (validated).
   std::vector<ActuatorGatewayConfig> actuator_gateways;

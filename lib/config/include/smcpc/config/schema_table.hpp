@@ -85,6 +85,14 @@ inline constexpr SchemaEntry kRows[] = {
             "lan: discover the other hosts by unicast to these addresses instead of by "
             "multicast (cloud networks rarely carry multicast)")
       .defaults_to("none: multicast discovery"),
+  section("transport.security", "DDS Security: every process authenticates with its own "
+                                "certificate, may publish and subscribe only what its signed "
+                                "permissions grant, and every sample is encrypted "
+                                "(docs/security.md)").defaults_to("none: plain DDS"),
+  text("transport.security.dir", "the directory `smcpc security init` made for this scenario "
+                                 "(a slot per process)").make_required()
+      .also("relative to the scenario file's directory; one vendor for every process; "
+            "transport.domain_id at most 230"),
   section("transport.qos", "DDS quality of service of every topic"),
   integer("transport.qos.depth", "samples", 1, 100000, 16,
           "keep-last history depth of every topic"),
@@ -251,6 +259,11 @@ inline constexpr SchemaEntry kRows[] = {
           "steps without a fresh command after which a gateway closes every valve"),
   number("devices.resend_timeout", "s", kPositive, 0.02,
          "lockstep only: resend an unacknowledged frame after this long"),
+  text("devices.keys", "a file of one HMAC-SHA256 key per agent (`smcpc security init` makes "
+                       "one): every device frame then carries the HMAC of its bytes, and a frame "
+                       "without a valid one is dropped (bad_mac)")
+      .defaults_to("none: device frames are not authenticated")
+      .also("relative to the scenario file's directory; a key for every agent"),
   list("devices.actuator_gateways", 0, "the actuator-gateway processes and the boards they drive")
       .defaults_to("one per agent, named after it")
       .also("when given, every agent on exactly one gateway"),

@@ -21,8 +21,14 @@
 // an agent and type start to come from another address (the peer restarted
 // on a new port), that agent's and type's sequences restart, so the new
 // sender's frames are not all taken for stale ones; logged once per change.
-// The protocol does not authenticate: anything on the network that can
-// reach the port can send well-formed frames. Single-threaded.
+//
+// Without keys the protocol does not authenticate: anything on the network
+// that can reach the port can send well-formed frames. With keys
+// (FrameLinkOptions::keys, frame_mac.hpp) every datagram out carries the
+// HMAC of its agent's key and every datagram in without a valid one is
+// dropped as bad_mac; sequences then start from the wall clock and are
+// never forgotten on a change of address, so a captured frame replayed from
+// anywhere is stale or a duplicate, never applied again. Single-threaded.
 
 #include <array>
 #include <chrono>
@@ -33,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "smcpc/devices/frame_mac.hpp"
 #include "smcpc/devices/frame_receiver.hpp"
 #include "smcpc/devices/frames.hpp"
 #include "smcpc/devices/reliable_sender.hpp"
@@ -50,6 +57,9 @@ struct FrameLinkOptions {
   std::chrono::nanoseconds resend_timeout = std::chrono::milliseconds(20);  ///< > 0
   int max_resends = 10;                                                     ///< >= 0
   std::size_t max_batch = 1024;  ///< datagrams drained per pump() at most, > 0
+  /// Per agent index: authenticate every frame; empty: plain frames. Every
+  /// agent this link serves or sends about needs a key.
+  FrameKeys keys{};
 };
 
 /// Called for every new valve, pose or wrench frame, with the sender's address.
@@ -86,6 +96,9 @@ class FrameLink {
   /// an ack that never comes. Returns the datagrams received meanwhile.
   std::size_t linger(std::chrono::nanoseconds quiet, std::chrono::nanoseconds bound);
 
+  /// Whether its frames carry HMACs (FrameLinkOptions::keys).
+  bool authenticated() const noexcept { return !options_.keys.empty(); }
+
   /// The link's resend timeout (FrameLinkOptions::resend_timeout).
   std::chrono::nanoseconds resend_timeout() const noexcept { return options_.resend_timeout; }
 
@@ -120,6 +133,8 @@ class FrameLink {
   void follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from);
   std::uint64_t injected_losses_ = 0;
   std::uint64_t acks_sent_ = 0;
+  // A keyed datagram on its way out: the frame, then its MAC.
+  std::array<std::uint8_t, kMaxFrameSize + kMacSize> sealed_{};
 };
 
 }  // namespace smcpc::devices

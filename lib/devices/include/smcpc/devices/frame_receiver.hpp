@@ -43,8 +43,11 @@ enum class RejectReason : std::uint8_t {
   unexpected_type,  ///< a valid frame of a type this receiver does not take
   duplicate,        ///< the sequence of the newest frame accepted for that agent and type
   stale,            ///< a sequence older than that (RFC 1982), or exactly 2^31 away
+  /// On a keyed link (frame_mac.hpp): no valid HMAC. Counted by the link
+  /// through reject(), before the datagram is parsed.
+  bad_mac,
 };
-inline constexpr std::size_t kRejectReasons = 13;
+inline constexpr std::size_t kRejectReasons = 14;
 
 constexpr RejectReason reject_reason(FrameError error) noexcept {
   return static_cast<RejectReason>(error);
@@ -110,6 +113,10 @@ class FrameReceiver {
   /// The same for one agent and frame type (a sender that restarted);
   /// no-op for an agent not served.
   void reset_sequences(std::uint16_t agent, FrameType type) noexcept;
+
+  /// Counts (and logs, rate-limited) a datagram the caller dropped before
+  /// accept() could see it, e.g. bad_mac; nothing in it is trusted.
+  void reject(RejectReason reason, Clock::time_point now = Clock::now());
 
   /// Writes a line now for every reason with drops not yet logged (at the
   /// end of a run, so the last second's drops are not lost).

@@ -2,7 +2,8 @@
 // The sending half of the lockstep resend rule (docs/protocol.md, "Sequences,
 // acks and resends"), as bookkeeping without I/O:
 //
-// - Sequences: one u32 counter per agent and frame type, starting at 0, +1
+// - Sequences: one u32 counter per agent and frame type, starting at 0 (or
+//   first_sequence), +1
 //   for every new frame; a resend carries the same number.
 // - Reliable (lockstep): every frame is kept, encoded, until the receiver's
 //   ack with its type and sequence arrives. A frame not acked within
@@ -38,6 +39,11 @@ struct ReliableSenderOptions {
   bool reliable = true;                      ///< lockstep: keep and resend until acked
   std::chrono::nanoseconds resend_timeout = std::chrono::milliseconds(20);  ///< > 0
   int max_resends = 10;  ///< resends before a frame counts as lost, >= 0
+  /// Where every (agent, type) counter starts. An authenticated link starts
+  /// from the wall clock in ms, so that a restarted sender's frames are
+  /// newer than its previous life's and its receiver need not forget what
+  /// it saw (which would let a replayed frame in).
+  std::uint32_t first_sequence = 0;
 };
 
 struct SenderCounters {

@@ -92,8 +92,9 @@ std::vector<std::string> every_partition(const Topology& topology);
 
 /// One DDS match count a process waits for before step 0: for a topic it
 /// publishes, every reader of it in the topology (its own included); for a
-/// topic it subscribes to, every participant's writer (every process has a
-/// writer of every unrouted topic). For a routed topic the counts are per
+/// topic it subscribes to, the writer of every process that publishes it
+/// (a process has writers of what it publishes only, DdsOptions::writes).
+/// For a routed topic the counts are per
 /// partition: each of its writers is matched by the readers that read that
 /// partition, and its reader by every writer in a partition it reads.
 struct MatchExpectation {

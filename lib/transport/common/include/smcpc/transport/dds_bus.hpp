@@ -58,6 +58,25 @@ struct LanOptions {
   std::vector<std::string> peers;  ///< unicast discovery to these; empty: multicast
 };
 
+/// DDS Security (the builtin PKI-DH, Access-Permissions and AES-GCM-GMAC
+/// plugins of both vendors): absolute paths of the files `smcpc security
+/// init` makes for one process (docs/security.md).
+struct SecurityFiles {
+  std::string identity_ca;
+  std::string identity_certificate;
+  std::string private_key;
+  std::string permissions_ca;
+  std::string governance;
+  std::string permissions;
+};
+
+/// Every topic: what a bus writes unless told otherwise.
+constexpr std::array<bool, bus::kTopicCount> every_topic() {
+  std::array<bool, bus::kTopicCount> all{};
+  all.fill(true);
+  return all;
+}
+
 struct DdsOptions {
   Delivery delivery = Delivery::listener;
   int domain_id = 0;  ///< 0..232
@@ -79,6 +98,19 @@ struct DdsOptions {
   /// A bus that only watches (smcpc launch looking for other runs): its
   /// readers read every run's partitions, its writers are in none of them.
   bool watch_every_run = false;
+  /// The topics this bus has writers of (index: Topic); a topic not written
+  /// has no writer (nor, until something subscribes, a DDS topic), and a
+  /// sample published on it is not sent but counted as unrouted(). Under
+  /// DDS Security a process may create only the writers its permissions
+  /// grant.
+  std::array<bool, bus::kTopicCount> writes = every_topic();
+  /// Set: the participant authenticates with these files and every topic is
+  /// protected as their governance says; unset: plain DDS.
+  std::optional<SecurityFiles> security;
+  /// The DDS topic name of each topic; an empty entry: topic_name(). A
+  /// secure run names its topics (and partitions) opaquely, since the
+  /// permissions that name them travel in clear (docs/security.md).
+  std::array<std::string, bus::kTopicCount> topic_names{};
 };
 
 /// The DDS partition of `partition` (a route's, or "" for an unrouted topic)
@@ -117,6 +149,7 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   /// partition (routed topics), else the topic's one writer.
   template <typename T>
   void publish_sample(const T& s) {
+    if (!options_.writes[bus::index(T::kTopic)]) return note_unwritten(T::kTopic);
     if constexpr (bus::AgentSample<T>) {
       const auto& slots = writer_of_agent_[bus::index(T::kTopic)];
       if (!slots.empty()) {
@@ -143,20 +176,29 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   /// calls it before it leaves, so that its last samples are not lost with
   /// its participant.
   [[nodiscard]] virtual bool flush(std::chrono::milliseconds timeout) = 0;
+  /// Under DDS Security: remote participants that failed authentication or
+  /// access control (a wrong CA, forged permissions) since this bus began;
+  /// std::nullopt when the vendor does not report them (Cyclone DDS 0.10
+  /// has no API for it) or security is off.
+  virtual std::optional<std::uint64_t> rejected_participants() const { return std::nullopt; }
   /// Polls until matched_readers(topic) >= n or the timeout; true if reached.
   [[nodiscard]] bool wait_for_readers(Topic topic, int n, std::chrono::milliseconds timeout) const;
   [[nodiscard]] bool wait_for_writers(Topic topic, int n, std::chrono::milliseconds timeout) const;
 
+  /// The name of `topic` on the wire: DdsOptions::topic_names, else topic_name().
+  std::string_view dds_topic_name(Topic topic) const;
+
   const std::string& vendor() const { return vendor_; }
   const DdsOptions& options() const { return options_; }
   const DropCounters& drops() const { return drops_; }
-  /// Samples that publish() could not send: routed, but about an agent
-  /// whose partition this bus has no writer in (or beyond the routes).
+  /// Samples that publish() could not send: of a topic this bus does not
+  /// write (DdsOptions::writes), or routed, but about an agent whose
+  /// partition this bus has no writer in (or beyond the routes).
   std::uint64_t unrouted() const { return unrouted_.total(); }
 
   /// The partitions this bus has a writer in for `topic`, in writer order:
-  /// `routes[topic].writes` when routed, else the one default partition
-  /// (""), each as run_partition() names it.
+  /// none when `writes[topic]` is false, `routes[topic].writes` when routed,
+  /// else the one default partition (""), each as run_partition() names it.
   std::vector<std::string> writer_partitions(Topic topic) const;
   /// The partitions the reader of `topic` reads: `routes[topic].reads`
   /// when routed, else {""}, each as run_partition() names it; {""} means
@@ -186,6 +228,7 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
     StepWindow window;
   };
   void note_unrouted(Topic topic, std::uint32_t agent);
+  void note_unwritten(Topic topic);
 
   std::string vendor_;
   DdsOptions options_;

@@ -26,8 +26,8 @@ class Participant;
 /// an entity cannot be created.
 std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options);
 
-/// One participant with a writer per topic (created at construction) and a
-/// reader per subscribed topic.
+/// One participant with a writer per written topic (created at
+/// construction) and a reader per subscribed topic.
 ///
 /// Delivery::listener (default): a sample from another process is handed to
 /// the handlers on Cyclone's receive thread, from a data-available listener.
@@ -68,6 +68,7 @@ class CycloneDdsBus final : public ImplementWrites<CycloneDdsBus> {
   static constexpr std::intptr_t kWakeUp = -1;
   static constexpr std::intptr_t kDeferred = -2;
 
+  void ensure_topic(Topic topic);
   template <typename T>
   void create_writer(const DdsOptions& options);
   template <typename T>
