@@ -34,6 +34,21 @@ std::optional<int> hex_digit(char c) {
                               std::to_string(column) + ": " + what);
 }
 
+// The key a run uses: HMAC-SHA256(file key, "smcpc device frames, run
+// <id>"), so that a frame captured in one run verifies in no other; the
+// file's key itself without a run id.
+devices::FrameKey run_key(const devices::FrameKey& key, const std::string& run) {
+  if (run.empty()) return key;
+  const std::string hex = security::keyed_digest_hex(
+      std::string_view(reinterpret_cast<const char*>(key.data()), key.size()),
+      "smcpc device frames, run " + run, 2 * devices::kFrameKeySize);
+  devices::FrameKey out{};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = static_cast<std::uint8_t>(*hex_digit(hex[2 * i]) << 4 | *hex_digit(hex[2 * i + 1]));
+  }
+  return out;
+}
+
 }  // namespace
 
 devices::FrameKeys device_keys(const config::Scenario& scenario) {
@@ -87,7 +102,7 @@ devices::FrameKeys device_keys(const config::Scenario& scenario) {
                                   ": expected a key for every agent, got none for " +
                                   scenario.agents[i].name);
     }
-    out.by_agent.push_back(*keys[i]);
+    out.by_agent.push_back(run_key(*keys[i], scenario.transport.run_id));
   }
   return out;
 }

@@ -17,7 +17,10 @@ namespace smcpc::service {
 /// without the key.
 std::filesystem::path device_keys_file(const config::Scenario& scenario);
 
-/// The keys by agent index; empty without devices.keys. Throws
+/// The keys by agent index, each derived for the scenario's run
+/// (HMAC-SHA256 of the file's key and the run id, so that a frame of one run
+/// verifies in no other; the file's key when there is no run id); empty
+/// without devices.keys. Throws
 /// std::invalid_argument with FILE:LINE:COLUMN and what was expected when
 /// the file cannot be read, a line is malformed, names an agent the
 /// scenario does not have or one twice, or an agent has no key.

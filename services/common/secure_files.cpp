@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 fs::path security_dir(const config::Scenario& scenario) {
   const std::string& dir = scenario.transport.security_dir;
   if (dir.empty()) return {};
-  const fs::path p(dir);
+  fs::path p(dir);
   if (p.is_absolute()) return p;
   return fs::path(scenario.source).parent_path() / p;
 }
@@ -46,8 +46,11 @@ void apply_security(const config::Scenario& scenario, const std::string& process
                             &f.permissions_ca, &f.governance, &f.permissions, &key_file}) {
     std::error_code ec;
     if (!fs::is_regular_file(*p, ec)) {
-      throw std::invalid_argument(where + " has no " + p->string() + " (for " + process_id + ")" +
-                                  again);
+      std::string message = where;
+      message += " has no " + p->string();
+      message += " (for " + process_id + ")";
+      message += again;
+      throw std::invalid_argument(message);
     }
   }
   // The governance names the one domain it was made for; another domain

@@ -24,8 +24,8 @@ cases:
   secure-mixed    transport.security with launch.vendors mixing the vendors:
                   refused before anything starts, with the reason; and where
                   no one file shows the mix (two launchers, one per "host",
-                  each with its own transport.vendor), measured: with one
-                  vendor on both the run completes, with Fast DDS and Cyclone
+                  each with its own transport.vendor), measured: with Cyclone
+                  DDS on both the run completes, with cloud-b alone on Fast
                   DDS it never starts, and the error points to the reason
 """
 import json
@@ -401,10 +401,12 @@ def mixed():
         fail(f"the secure two-launcher run on one vendor failed: exit {first.returncode}, {code}: "
              f"{first.stderr[-1500:]} {text[-1500:]}")
     print("secure, two launchers, Cyclone DDS on both: completed")
-    # Fast DDS 2.9 here, Cyclone DDS 0.10 for cloud-b: the handshake fails
-    # between some pairs of participants, so not everyone ever matches.
-    first, (code, text) = two_host_launch(real, ("fastdds", "cyclonedds"), "mixed-hosts")
-    print("secure, Fast DDS and Cyclone DDS:", first.returncode, code)
+    # Cyclone DDS 0.10 here, Fast DDS 2.9 for cloud-b alone: the seven
+    # Cyclone processes meet each other (as in the control), so a start that
+    # fails is the mix's, not Fast DDS's own trouble with many secure peers
+    # (docs/security.md#fast-dds).
+    first, (code, text) = two_host_launch(real, ("cyclonedds", "fastdds"), "mixed-hosts")
+    print("secure, Cyclone DDS and Fast DDS (cloud-b):", first.returncode, code)
     if first.returncode == 0 and code == 0:
         fail("a secure run across Fast DDS and Cyclone DDS completed: secure mixed vendors work "
              "now, so refuse_mixed_secure() can go (docs/security.md#mixed-vendors)")

@@ -68,11 +68,14 @@ namespace {
 void refuse_mixed_secure(Reader& r, const Cursor& vendors, const Scenario& s) {
   for (const auto& [process, vendor] : s.launch.vendors) {
     if (vendor == s.transport.vendor) continue;
-    r.fail(vendors, "expected one DDS vendor for every process with transport.security, got " +
-                        process + " on " + vendor + " and transport.vendor " + s.transport.vendor +
-                        ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication "
-                        "handshake fails for some pairs of participants, so a secure mixed run "
-                        "never starts (docs/security.md#mixed-vendors)");
+    std::string message = "expected one DDS vendor for every process with transport.security, got ";
+    message += process + " on " + vendor;
+    message += " and transport.vendor " + s.transport.vendor;
+    message +=
+        ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication handshake fails for some "
+        "pairs of participants, so a secure mixed run never starts "
+        "(docs/security.md#mixed-vendors)";
+    r.fail(vendors, message);
     return;
   }
 }

@@ -92,6 +92,13 @@ void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4
   sender = from;
 }
 
+bool FrameLink::reflected_ack(std::span<const std::uint8_t> datagram) const {
+  const ParseResult parsed = parse_frame(datagram);
+  if (!parsed.ok()) return false;
+  const auto* ack = std::get_if<AckFrame>(&parsed.frame());
+  return ack != nullptr && !sent_types_[static_cast<std::size_t>(ack->acked_type)];
+}
+
 bool FrameLink::transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to) {
   if (!options_.keys.empty()) {
     // Every agent sent about has a key (checked in the constructor for the
@@ -111,14 +118,17 @@ bool FrameLink::transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint
 }
 
 bool FrameLink::send(ValveFrame frame, const Ipv4Endpoint& to) {
+  sent_types_[static_cast<std::size_t>(FrameType::valve)] = true;
   return transmit(sender_.prepare(frame, to, Clock::now()), to);
 }
 
 bool FrameLink::send(PoseFrame frame, const Ipv4Endpoint& to) {
+  sent_types_[static_cast<std::size_t>(FrameType::pose)] = true;
   return transmit(sender_.prepare(frame, to, Clock::now()), to);
 }
 
 bool FrameLink::send(WrenchFrame frame, const Ipv4Endpoint& to) {
+  sent_types_[static_cast<std::size_t>(FrameType::wrench)] = true;
   return transmit(sender_.prepare(frame, to, Clock::now()), to);
 }
 
@@ -170,6 +180,15 @@ std::size_t FrameLink::pump(std::chrono::nanoseconds wait) {
         continue;
       }
       datagram = *frame;
+      // A valid ack of a frame type this link never sent answers nothing
+      // of it: its own ack reflected back, which verifies, since one key
+      // serves both directions. Dropped before the receiver's sequence
+      // state sees it, so that it cannot get ahead of the peer's real acks.
+      // (Without keys anyone can forge an ack anyway.)
+      if (reflected_ack(datagram)) {
+        receiver_.reject(RejectReason::unexpected_type);
+        continue;
+      }
     }
     follow_sender(datagram, d->from);
     const Reception r = receiver_.accept(datagram);

@@ -47,7 +47,9 @@ FrameLinkOptions options(const char* name, std::vector<FrameType> takes, FrameKe
   o.name = name;
   o.agents = {0, 1};
   o.takes = std::move(takes);
-  o.resend_timeout = 3ms;
+  // Long enough that no resend happens while an ack is on its way on
+  // loopback, even under load: `wire` must hold each frame once, in order.
+  o.resend_timeout = 500ms;
   o.max_resends = 20;
   o.keys = std::move(k);
   return o;
@@ -151,6 +153,7 @@ TEST(FrameMac, GenuineDatagramsReplayedFromAnotherAddressAreNotApplied) {
     p.settle();
   }
   ASSERT_EQ(p.applied.size(), 4u);
+  ASSERT_EQ(p.wire.size(), 4u) << "a resend would make wire[3] other than the newest frame";
   auto replayer = UdpSocket::bind("127.0.0.1", 0);
   ASSERT_TRUE(replayer.send_to(p.b.local_endpoint(), p.wire.at(0)));  // old
   ASSERT_TRUE(replayer.send_to(p.b.local_endpoint(), p.wire.at(3)));  // the newest
@@ -181,6 +184,33 @@ TEST(FrameMac, ARestartedKeyedSenderIsAccepted) {
   ASSERT_EQ(p.applied.size(), 4u) << "the restarted sender's frame was refused";
   EXPECT_EQ(p.applied[3].header.step, 3);
   EXPECT_EQ(p.b.receiver().count(RejectReason::stale), 0u);
+}
+
+// One key per agent serves both directions, so a link's own ack, sent back
+// to it, verifies. It answers nothing the link sent, and must not move the
+// ack sequence ahead of the peer's real acks.
+TEST(FrameMac, ALinksOwnAckReflectedBackIsDropped) {
+  KeyedPair p;
+  std::vector<Bytes> acks;
+  p.b.set_loss([&](std::span<const std::uint8_t> d) {
+    acks.emplace_back(d.begin(), d.end());
+    return false;
+  });
+  ASSERT_TRUE(p.a.send(valve(0, 1), p.b.local_endpoint()));
+  p.settle();
+  ASSERT_EQ(acks.size(), 1u);
+  auto reflector = UdpSocket::bind("127.0.0.1", 0);
+  ASSERT_TRUE(reflector.send_to(p.b.local_endpoint(), acks[0]));
+  p.drain_until_dropped(1);
+  EXPECT_EQ(p.b.receiver().count(RejectReason::unexpected_type), 1u);
+  EXPECT_EQ(p.b.receiver().count(RejectReason::bad_mac), 0u) << "the reflected ack is genuine";
+  // a, which did send a valve frame, takes the same ack as the duplicate it is.
+  ASSERT_TRUE(reflector.send_to(p.a.local_endpoint(), acks[0]));
+  const auto deadline = Clock::now() + 2s;
+  for (int i = 0; i < 4000 && p.a.receiver().total() < 1 && Clock::now() < deadline; ++i) {
+    p.a.pump(500us);
+  }
+  EXPECT_EQ(p.a.receiver().count(RejectReason::duplicate), 1u);
 }
 
 TEST(FrameMac, VerifiedFrameNeedsRoomForAHeaderAndAKeyForTheAgent) {

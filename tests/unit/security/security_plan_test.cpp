@@ -189,6 +189,18 @@ TEST_F(TempDir, BadDeviceKeyFilesNameTheLineColumnAndWhatWasExpected) {
   EXPECT_NE(missing.find("devices.keys: cannot read"), std::string::npos) << missing;
 }
 
+TEST_F(TempDir, DeviceKeysAreDerivedPerRun) {
+  write("keys", std::string("abs1 ") + kKey + "\nabs2 " + kKey + "\nabs3 " + kKey + "\n");
+  const auto plain = device_keys(scenario({"devices.keys=keys"}));
+  const auto one = device_keys(scenario({"devices.keys=keys", "transport.run_id=one"}));
+  const auto again = device_keys(scenario({"devices.keys=keys", "transport.run_id=one"}));
+  const auto two = device_keys(scenario({"devices.keys=keys", "transport.run_id=two"}));
+  EXPECT_EQ(plain.by_agent[0][1], 0x01) << "without a run id, the file's key";
+  EXPECT_NE(one.by_agent[0], plain.by_agent[0]);
+  EXPECT_EQ(one.by_agent[0], again.by_agent[0]) << "every process of a run derives alike";
+  EXPECT_NE(one.by_agent[0], two.by_agent[0]) << "a frame of one run verifies in no other";
+}
+
 TEST_F(TempDir, ANewKeyFileHasAFreshKeyForEveryAgentAndReadsBack) {
   const auto sc = scenario({"devices.keys=keys"});
   const std::string one = new_device_key_file(sc);

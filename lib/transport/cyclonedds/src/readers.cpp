@@ -89,6 +89,10 @@ void CycloneDdsBus::open_reader(Topic topic) {
 template <typename T>
 void CycloneDdsBus::create_reader() {
   const Topic t = T::kTopic;
+  // A routed topic with no partition to read: nothing is ever meant for
+  // this bus, and a reader would land in the default partition (which a
+  // secure run's permissions deny).
+  if (reader_partitions(t).empty()) return;
   ensure_topic(t);
   const auto qos = cyclonedds::make_qos(t, options().qos[t]);
   const bool listen = options().delivery == Delivery::listener;

@@ -281,6 +281,10 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
   template <typename Domain>
   void attach(Endpoint<Domain>& e) {
     const Topic t = Domain::kTopic;
+    // A routed topic with no partition to read: nothing is ever meant for
+    // this bus, and a reader would land in the default partition (which a
+    // secure run's permissions deny).
+    if (reader_partitions(t).empty()) return;
     ensure_topic(e);
     dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
     apply_qos(q, options().qos[t]);

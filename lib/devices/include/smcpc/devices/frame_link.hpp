@@ -28,7 +28,9 @@
 // HMAC of its agent's key and every datagram in without a valid one is
 // dropped as bad_mac; sequences then start from the wall clock and are
 // never forgotten on a change of address, so a captured frame replayed from
-// anywhere is stale or a duplicate, never applied again. Single-threaded.
+// anywhere is stale or a duplicate, never applied again (within 24.8 days of
+// frames; the service layer derives a key per run), and an ack of a type
+// the link never sent (its own, reflected) is dropped. Single-threaded.
 
 #include <array>
 #include <chrono>
@@ -118,6 +120,7 @@ class FrameLink {
 
  private:
   bool transmit(std::span<const std::uint8_t> bytes, const Ipv4Endpoint& to);
+  bool reflected_ack(std::span<const std::uint8_t> datagram) const;
   void acknowledge(const Frame& frame, const Ipv4Endpoint& to);
 
   FrameLinkOptions options_;
@@ -133,6 +136,9 @@ class FrameLink {
   void follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from);
   std::uint64_t injected_losses_ = 0;
   std::uint64_t acks_sent_ = 0;
+  // The frame types this link has sent (index: FrameType value): an ack of
+  // any other type is no answer to it (a reflected ack of its own).
+  std::array<bool, kFrameTypes + 1> sent_types_{};
   // A keyed datagram on its way out: the frame, then its MAC.
   std::array<std::uint8_t, kMaxFrameSize + kMacSize> sealed_{};
 };

@@ -202,7 +202,8 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   std::vector<std::string> writer_partitions(Topic topic) const;
   /// The partitions the reader of `topic` reads: `routes[topic].reads`
   /// when routed, else {""}, each as run_partition() names it; {""} means
-  /// the participant's default subscriber.
+  /// the participant's default subscriber. Empty (routed, nothing to read):
+  /// the bus creates no reader, and subscribing delivers nothing.
   std::vector<std::string> reader_partitions(Topic topic) const;
 
  protected:
