@@ -69,8 +69,11 @@ void refuse_mixed_secure(Reader& r, const Cursor& vendors, const Scenario& s) {
   for (const auto& [process, vendor] : s.launch.vendors) {
     if (vendor == s.transport.vendor) continue;
     std::string message = "expected one DDS vendor for every process with transport.security, got ";
-    message += process + " on " + vendor;
-    message += " and transport.vendor " + s.transport.vendor;
+    message += process;
+    message += " on ";
+    message += vendor;
+    message += " and transport.vendor ";
+    message += s.transport.vendor;
     message +=
         ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication handshake fails for some "
         "pairs of participants, so a secure mixed run never starts "
