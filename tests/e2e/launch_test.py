@@ -40,6 +40,7 @@ import sys
 import time
 
 import formation
+from logs import wait_for_line
 
 BIN, SRC, WORK, CASE, DOMAIN, PORT = sys.argv[1:7]
 DOMAIN = int(DOMAIN)
@@ -367,20 +368,6 @@ def check_formation_settles(out, band):
     if problem:
         fail(problem)
 
-
-
-def wait_for_line(path, text, seconds):
-    """True once the file at `path` holds `text`, polled for at most `seconds`."""
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        try:
-            with open(path) as f:
-                if text in f.read():
-                    return True
-        except FileNotFoundError:
-            pass
-        time.sleep(0.1)
-    return False
 
 
 def two_runs(config, vendor):

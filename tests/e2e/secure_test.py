@@ -47,6 +47,7 @@ INTRUDER = os.path.join(BIN, "transport_intruder")
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "fuzz"))
 import make_corpus as frames  # noqa: E402  (the protocol's reference encoder)
+from logs import wait_for_line  # noqa: E402
 PAPER = os.path.join(SRC, "config", "paper-experiment.yaml")
 RUN_ID = f"secure-e2e-{DOMAIN}"
 # What a capture must not show in clear: the DDS topic and partition names a
@@ -191,20 +192,6 @@ class Capture:
 def tail(path, n=4000):
     with open(path, errors="replace") as f:
         return f.read()[-n:]
-
-
-def wait_for_line(path, text, seconds):
-    """True once the file at `path` holds `text`, polled for at most `seconds`."""
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        try:
-            with open(path) as f:
-                if text in f.read():
-                    return True
-        except FileNotFoundError:
-            pass
-        time.sleep(0.1)
-    return False
 
 
 def finish(intruder):
