@@ -20,6 +20,12 @@
 namespace smcpc::service {
 namespace {
 
+// How long a handshake may stay open before the start barrier gives this
+// process a new participant. Fast DDS ends a good one within a second here
+// (eight Release processes on two cores); the rest is margin for a loaded
+// machine, and the barrier looks at most this often.
+constexpr std::chrono::seconds kHandshakeStall{10};
+
 // The process's DDS partitions (runtime/topology.hpp) as the bus's routes.
 transport::Routes routes_of(const runtime::Topology& t, const runtime::ProcessPlan& p) {
   transport::Routes routes{};
@@ -174,6 +180,7 @@ void RunMember::write_dds_json(runtime::JsonWriter& json) const {
   } else {
     json.key("rejected_participants").null();
   }
+  json.field("participant_renewals", static_cast<long long>(renewals_));
   json.end_object();
 }
 
@@ -219,6 +226,7 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
   const auto start = Clock::now();
   auto next_report = start + std::chrono::duration<double>(scenario_.launch.wait_report);
   const auto deadline = start + std::chrono::duration<double>(scenario_.launch.start_timeout);
+  auto renewed = start;  // the last look for stalled handshakes
   for (;;) {
     std::string missing;
     for (const auto& e : expected) {
@@ -243,6 +251,20 @@ bool RunMember::await_peers(const std::function<void()>& idle) {
     if (now >= next_report) {
       spdlog::warn("{}: waiting for the other processes of the run: {}", self_->id, missing);
       next_report = now + std::chrono::duration<double>(scenario_.launch.wait_report);
+    }
+    if (now - renewed >= kHandshakeStall) {
+      // A handshake of Fast DDS 2.9 that stalls stays stalled: only a new
+      // participant (a new GUID) starts it over, with every peer.
+      if (const int stalled = dds_->stalled_handshakes(kHandshakeStall); stalled > 0) {
+        if (dds_->renew_participant()) {
+          ++renewals_;
+          spdlog::warn(
+              "{}: DDS Security: the handshake with {} participant(s) has not ended in {} s; "
+              "made this process's participant anew ({} in all; docs/security.md#fast-dds)",
+              self_->id, stalled, kHandshakeStall.count(), renewals_);
+        }
+      }
+      renewed = now;
     }
     report(-1, bus::StatusSample::State::starting);
     if (idle) {

@@ -87,9 +87,10 @@ class RunMember {
   /// least, at worst) and how many estimates there were.
   void write_clock_json(runtime::JsonWriter& json) const;
   /// "dds": the vendor, whether DDS Security is on, the samples dropped as
-  /// malformed, those not sent (a topic or partition without a writer) and,
+  /// malformed, those not sent (a topic or partition without a writer),
   /// where the vendor reports it, the participants DDS Security refused
-  /// (null otherwise).
+  /// (null otherwise), and how often the start barrier made the participant
+  /// anew for a stalled handshake.
   void write_dds_json(runtime::JsonWriter& json) const;
 
   /// Before leaving: waits (bounded) until every sample written so far is
@@ -111,6 +112,7 @@ class RunMember {
   std::unique_ptr<runtime::QueuedBus> queued_;
   bus::StatusSample status_;
   std::chrono::steady_clock::time_point last_report_{};
+  int renewals_ = 0;  // participants made anew for stalled handshakes (await_peers)
   std::set<std::string> ready_;  // processes that passed phase 1 (status seen)
   double epoch_seen_ = 0.0;      // the epoch some status carried, 0 before any
   std::optional<double> epoch_;  // start()'s

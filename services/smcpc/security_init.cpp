@@ -1,11 +1,6 @@
 // smcpc security init: what a secure run needs, for every process of a
 // scenario (docs/security.md).
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -20,22 +15,6 @@
 #include "smcpc/security/security_dir.hpp"
 
 namespace smcpc::cli {
-namespace {
-
-// Readable by its owner only, like the private keys: whoever holds the
-// names key can tell which opaque name is which, and a device key forges
-// frames.
-void write_secret(const std::filesystem::path& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-  if (fd < 0) {
-    throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
-  }
-  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  ::close(fd);
-  if (!ok) throw std::runtime_error("cannot write " + path.string());
-}
-
-}  // namespace
 
 int run_security_init(const Args& args) {
   const auto scenario = load_or_report(args);
@@ -52,9 +31,15 @@ int run_security_init(const Args& args) {
   try {
     const std::string key = security::random_hex(32);
     plan = service::security_plan(*scenario, service::OpaqueNames(key));
+    // One key names the topics, partitions and run (opaque_names) and the
+    // certificates' subjects: whoever has it can tell them all apart anyway.
+    plan.subject_key = key;
+    // Readable by their owner only, like the private keys: whoever holds the
+    // names key can tell which opaque name is which, and a device key forges
+    // frames. Written before ca.pem, with the rest of the directory.
+    plan.secrets = {{service::names_key_file(out).filename().string(), key + "\n"},
+                    {"devices.keys", service::new_device_key_file(*scenario)}};
     security::write_security_dir(plan, out);
-    write_secret(service::names_key_file(out), key + "\n");
-    write_secret(out / "devices.keys", service::new_device_key_file(*scenario));
   } catch (const std::runtime_error& e) {
     std::cerr << "smcpc security init: " << e.what() << '\n';
     return service::kExitFailed;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "ping_chain.hpp"
+#include "smcpc/security/keyed_name.hpp"
 #include "smcpc/security/security_dir.hpp"
 #include "smcpc/transport/factory.hpp"
 
@@ -57,6 +58,7 @@ int make_security(const Args& a) {
     }
     plan.members.push_back(std::move(m));
   }
+  plan.subject_key = security::random_hex(16);
   security::write_security_dir(plan, a.make_security);
   return 0;
 }
@@ -119,7 +121,9 @@ int ping_throughput(transport::DdsBus& bus, const Args& a) {
     return 3;
   }
   const auto t0 = Clock::now();
-  for (int i = 0; i < a.count; ++i)
+  // Bounded in time too: a reliable write blocks while a gone reader's
+  // history is full.
+  for (int i = 0; i < a.count && Clock::now() - t0 < 60s; ++i)
     bus.publish(bus::PoseSample{1, i, static_cast<double>(a.count), 0.2, 0.3});
   const double publishing = std::chrono::duration<double>(Clock::now() - t0).count();
   while (took.load() < 0 && Clock::now() - t0 < 60s) std::this_thread::sleep_for(1ms);

@@ -53,11 +53,10 @@ set_tests_properties(e2e_lan-loss-realtime PROPERTIES RUN_SERIAL TRUE)
 
 # DDS Security (secure_test.py): security init, a secure lockstep launch equal
 # to simulate while intruders publish commands, a capture of its own loopback
-# without names in clear; secure mixed vendors refused. Cyclone DDS only: a
-# secure launch of eight Fast DDS 2.9 processes leaves some pairs unmatched
-# in most launches here (docs/security.md#fast-dds); secure_test.py
-# secure-fastdds is that launch, to run by hand.
-foreach(case secure-cyclonedds secure-mixed)
+# without names in clear, per vendor; secure mixed vendors refused. The
+# Fast DDS case starts only through the start barrier's participant renewal
+# (docs/security.md#fast-dds).
+foreach(case secure-cyclonedds secure-mixed secure-fastdds)
   smcpc_e2e_case(secure_test.py ${case})
   set_tests_properties(e2e_${case} PROPERTIES ENVIRONMENT
     "${_e2e_env};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-fastdds-security.supp")

@@ -25,9 +25,13 @@ cases:
                   refused before anything starts, with the reason; and where
                   no one file shows the mix (two launchers, one per "host",
                   each with its own transport.vendor), measured: with Cyclone
-                  DDS on both the run completes, with cloud-b alone on Fast
-                  DDS it never starts, and the error points to the reason
+                  DDS on both the run completes; with one process on Fast DDS
+                  whose GUID is not the largest it never starts, and the
+                  error points to the reason; with the process of the largest
+                  GUID on Fast DDS it completes and equals `smcpc simulate`
 """
+import base64
+import hashlib
 import json
 import os
 import random
@@ -352,12 +356,45 @@ def secure(vendor):
         fail(f"names in clear in the secure run's traffic: {shown}")
 
 
-def two_host_launch(real, vendors, name):
-    """cloud-b on a second "host" (its own launcher), secure; vendors: the
+def subject_digest(pem_path):
+    """SHA-256 of the DER subject of a PEM certificate: DDS Security makes
+    the first 47 bits of a participant's GUID from it, and the participant
+    with the smaller GUID begins the handshake (both vendors)."""
+    with open(pem_path) as f:
+        body = "".join(l for l in f.read().splitlines() if l and not l.startswith("-----"))
+    der = base64.b64decode(body)
+
+    def tlv(i):  # (tag, start of the value, end of the element)
+        tag, n = der[i], der[i + 1]
+        i += 2
+        if n & 0x80:
+            size, n = n & 0x7f, 0
+            for b in der[i:i + size]:
+                n = (n << 8) | b
+            i += size
+        return tag, i, i + n
+
+    _, tbs, _ = tlv(0)           # Certificate
+    _, i, _ = tlv(tbs)           # TBSCertificate
+    tag, _, end = tlv(i)
+    if tag == 0xA0:              # [0] version
+        i = end
+    for _ in range(4):           # serial, signature algorithm, issuer, validity
+        i = tlv(i)[2]
+    return hashlib.sha256(der[i:tlv(i)[2]]).digest()
+
+
+def host_key(process):
+    """The `hosts` key of a process id: "cloud-node/cloud-a" is cloud-a."""
+    return process.split("/", 1)[1] if "/" in process else process
+
+
+def two_host_launch(real, vendors, name, moved):
+    """`moved` on a second "host" (its own launcher), secure; vendors: the
     first launcher's and the second's. Returns both results."""
-    # 60 s: enough for secure Fast DDS processes to meet each other (15 to
-    # 30 s here), so that a failure is the vendors', not the time's.
-    shared = sets(vendors[0], 20, real) + ["--set", "hosts={cloud-b: second}",
+    # 60 s: enough for secure Fast DDS processes to meet each other, so that
+    # a failure is the vendors', not the time's.
+    shared = sets(vendors[0], 20, real) + ["--set", f"hosts={{{host_key(moved)}: second}}",
                                            "--set", "launch.start_timeout=60"]
     second = subprocess.Popen([SMCPC, "launch", PAPER, "--out", os.path.join(WORK, name + "-b"),
                                "--host", "second"] + shared
@@ -370,7 +407,7 @@ def two_host_launch(real, vendors, name):
 
 def mixed():
     """Refused where the scenario shows it (launch.vendors); where it cannot
-    (each host's own transport.vendor), measured: the run never starts."""
+    (each host's own transport.vendor), measured."""
     real = security_init(os.path.join(WORK, "security"))
     p = run([SMCPC, "launch", PAPER, "--out", os.path.join(WORK, "mixed")]
             + sets("fastdds", 20, real) + ["--set", "launch.vendors={cloud-b: cyclonedds}"], 120)
@@ -382,24 +419,53 @@ def mixed():
             fail(f"the refusal does not say '{text}': {p.stderr}")
     if os.path.exists(os.path.join(WORK, "mixed", "logs")):
         fail("processes were started before the refusal")
+    # Whether a mixed pair authenticates depends on which vendor begins the
+    # handshake: Cyclone DDS 0.10 cannot read the request of Fast DDS 2.9.
+    with open(os.path.join(real, "identities.json")) as f:
+        processes = [p for p in json.load(f)["processes"] if p != "launcher"]
+    digest = {p: subject_digest(os.path.join(slot(real, p), "identity.pem")) for p in processes}
+    largest = max(processes, key=digest.get)
+    smaller = next(p for p in ("cloud-node/cloud-b", "cloud-node/cloud-a") if p != largest)
+    print(f"largest GUID: {largest}; moved to Fast DDS where it fails: {smaller}")
     # The control: the same split over two launchers on one vendor runs.
-    first, (code, text) = two_host_launch(real, ("cyclonedds", "cyclonedds"), "same")
+    first, (code, text) = two_host_launch(real, ("cyclonedds", "cyclonedds"), "same", smaller)
     if first.returncode != 0 or code != 0:
         fail(f"the secure two-launcher run on one vendor failed: exit {first.returncode}, {code}: "
              f"{first.stderr[-1500:]} {text[-1500:]}")
     print("secure, two launchers, Cyclone DDS on both: completed")
-    # Cyclone DDS 0.10 here, Fast DDS 2.9 for cloud-b alone: the seven
-    # Cyclone processes meet each other (as in the control), so a start that
-    # fails is the mix's, not Fast DDS's own trouble with many secure peers
-    # (docs/security.md#fast-dds).
-    first, (code, text) = two_host_launch(real, ("cyclonedds", "fastdds"), "mixed-hosts")
-    print("secure, Cyclone DDS and Fast DDS (cloud-b):", first.returncode, code)
+    # Cyclone DDS 0.10 here, Fast DDS 2.9 for one process whose GUID is not
+    # the largest: it begins the handshake with a larger Cyclone participant,
+    # which fails; the seven Cyclone processes meet each other (as in the
+    # control), so the failed start is the mix's.
+    first, (code, text) = two_host_launch(real, ("cyclonedds", "fastdds"), "mixed-hosts", smaller)
+    print(f"secure, Cyclone DDS and Fast DDS ({smaller}):", first.returncode, code)
     if first.returncode == 0 and code == 0:
-        fail("a secure run across Fast DDS and Cyclone DDS completed: secure mixed vendors work "
-             "now, so refuse_mixed_secure() can go (docs/security.md#mixed-vendors)")
+        fail(f"a secure run with Fast DDS for {smaller} completed, though Fast DDS began a "
+             "handshake with Cyclone DDS: secure mixed vendors may work now "
+             "(docs/security.md#mixed-vendors)")
     hint = "docs/security.md#mixed-vendors"
     if hint not in first.stderr + first.stdout + text:
         fail(f"the failed start does not point to {hint}: {first.stderr[-2000:]} {text[-2000:]}")
+    # The process of the largest GUID on Fast DDS: every Cyclone DDS peer
+    # begins, and the run starts and equals simulate's.
+    first, (code, text) = two_host_launch(real, ("cyclonedds", "fastdds"), "mixed-largest", largest)
+    print(f"secure, Cyclone DDS and Fast DDS ({largest}):", first.returncode, code)
+    if first.returncode != 0 or code != 0:
+        fail(f"a secure run with Fast DDS for {largest} (every Cyclone DDS peer begins the "
+             f"handshake) failed: exit {first.returncode}, {code}: {first.stderr[-1500:]} "
+             f"{text[-1500:]}")
+    recorded = [d for d in ("mixed-largest-a", "mixed-largest-b")
+                if os.path.exists(os.path.join(WORK, d, "trajectory.csv"))]
+    if len(recorded) != 1:
+        fail(f"expected one trajectory.csv of the mixed run, found in {recorded}")
+    sim = os.path.join(WORK, "mixed-simulate")
+    q = run([SMCPC, "simulate", PAPER, "--out", sim] + sets("cyclonedds", 20, real), 600)
+    if q.returncode != 0:
+        fail(f"simulate failed: {q.stderr[-2000:]}")
+    if not same_files(os.path.join(WORK, recorded[0], "trajectory.csv"),
+                      os.path.join(sim, "trajectory.csv")):
+        fail("the trajectory of the mixed run that started differs from simulate's")
+    print("secure, Fast DDS for the largest GUID: completed, equal to simulate")
 
 
 def main():

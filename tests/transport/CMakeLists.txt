@@ -49,3 +49,17 @@ endforeach()
 add_executable(transport_intruder intruder.cpp)
 target_link_libraries(transport_intruder PRIVATE smcpc_transport smcpc_scenario_transport
                                          smcpc_warnings)
+
+# DDS Security's stalled handshakes and participant renewal (Fast DDS 2.9):
+# a renewed participant is matched again; a handshake that cannot end is
+# counted. Fast DDS leaks libcrypto objects on handshakes that fail
+# (docs/transport.md#sanitizer-suppression): the stalled one does.
+if(SMCPC_HAVE_FASTDDS AND SMCPC_HAVE_CYCLONEDDS)
+  add_executable(transport_secure_renewal_tests secure_renewal_test.cpp)
+  target_link_libraries(transport_secure_renewal_tests PRIVATE smcpc_transport smcpc_security
+                                                       OpenSSL::Crypto GTest::gtest_main smcpc_warnings)
+  gtest_discover_tests(transport_secure_renewal_tests
+    PROPERTIES LABELS transport TIMEOUT 120
+               ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/e2e/lsan-fastdds-security.supp"
+    DISCOVERY_TIMEOUT 60)
+endif()

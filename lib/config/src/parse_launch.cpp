@@ -75,9 +75,9 @@ void refuse_mixed_secure(Reader& r, const Cursor& vendors, const Scenario& s) {
     message += " and transport.vendor ";
     message += s.transport.vendor;
     message +=
-        ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication handshake fails for some "
-        "pairs of participants, so a secure mixed run never starts "
-        "(docs/security.md#mixed-vendors)";
+        ": between Fast DDS 2.9 and Cyclone DDS 0.10 the authentication handshake fails whenever "
+        "the Fast DDS participant begins it (the one of the smaller GUID, which the certificates "
+        "decide), so a secure mixed run seldom starts (docs/security.md#mixed-vendors)";
     r.fail(vendors, message);
     return;
   }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -79,15 +80,25 @@ void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4
     // Authenticated senders never restart their sequences (they start from
     // the wall clock): keeping ours is what keeps a replay out.
     if (!keyed) receiver_.reset_sequences(h.agent, type);
-    auto log = spdlog::get(options_.name);
-    (log ? log : spdlog::default_logger())
-        ->info("{}: agent {} step {}: {} frames now come from {} (was {}): sequences {}",
-               options_.name, h.agent, h.step,
-               type == FrameType::valve  ? "valve"
-               : type == FrameType::pose ? "pose"
-               : type == FrameType::ack  ? "ack"
-                                         : "wrench",
-               to_string(from), to_string(*sender), keyed ? "kept (authenticated)" : "restart");
+    ++sender_changes_;
+    const auto now = Clock::now();
+    if (!sender_change_line_ || now - *sender_change_line_ >= std::chrono::seconds(1)) {
+      const std::uint64_t unlogged = sender_changes_ - sender_changes_logged_ - 1;
+      sender_change_line_ = now;
+      sender_changes_logged_ = sender_changes_;
+      auto log = spdlog::get(options_.name);
+      (log ? log : spdlog::default_logger())
+          ->info("{}: agent {} step {}: {} frames now come from {} (was {}): sequences {}{}",
+                 options_.name, h.agent, h.step,
+                 type == FrameType::valve  ? "valve"
+                 : type == FrameType::pose ? "pose"
+                 : type == FrameType::ack  ? "ack"
+                                           : "wrench",
+                 to_string(from), to_string(*sender), keyed ? "kept (authenticated)" : "restart",
+                 unlogged == 0 ? std::string()
+                               : fmt::format("; {} more sender changes since the last such line",
+                                             unlogged));
+    }
   }
   sender = from;
 }

@@ -132,11 +132,13 @@ std::string governance_xml(int domain_id) {
   return out;
 }
 
-std::string permissions_xml(const Member& member, int domain_id, const Validity& validity) {
+std::string permissions_xml(const Member& member, const Plan& plan, const Validity& validity) {
+  const int domain_id = plan.domain_id;
   std::string out = dds_open("omg_shared_ca_permissions.xsd");
   out += "  <permissions>\n";
-  out += "    <grant name=\"" + xml_escape(common_name_of(member.id)) + "\">\n";
-  out += "      <subject_name>" + xml_escape(subject_of(member.id)) + "</subject_name>\n";
+  out += "    <grant name=\"" + xml_escape(common_name_of(member.id, plan.subject_key)) + "\">\n";
+  out += "      <subject_name>" + xml_escape(subject_of(member.id, plan.subject_key)) +
+         "</subject_name>\n";
   out += "      <validity><not_before>" + utc_timestamp(validity.not_before) +
          "</not_before><not_after>" + utc_timestamp(validity.not_after) +
          "</not_after></validity>\n";
@@ -176,7 +178,7 @@ std::string identities_json(const Plan& plan) {
   for (const Member& m : plan.members) {
     out += separator;
     out += "    " + json_string(m.id) + ": {\"slot\": " + json_string(slot_of(m.id)) +
-           ", \"subject\": " + json_string(subject_of(m.id)) + "}";
+           ", \"subject\": " + json_string(subject_of(m.id, plan.subject_key)) + "}";
     separator = ",\n";
   }
   out += plan.members.empty() ? "}\n}\n" : "\n  }\n}\n";

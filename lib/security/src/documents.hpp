@@ -18,7 +18,7 @@ std::string governance_xml(int domain_id);
 /// publish then its subscribe, then <default>DENY</default>. The caller has
 /// checked the member (security_dir.cpp): at least one grant, no topic
 /// twice in the same direction.
-std::string permissions_xml(const Member& member, int domain_id, const Validity& validity);
+std::string permissions_xml(const Member& member, const Plan& plan, const Validity& validity);
 
 /// {"domain_id": D, "processes": {"<id>": {"slot": ..., "subject": ...}}}.
 std::string identities_json(const Plan& plan);

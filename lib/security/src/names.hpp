@@ -11,8 +11,8 @@ inline constexpr const char* kOrganization = "smcpc";
 /// The CA's common name.
 inline constexpr const char* kCaCommonName = "smcpc-ca";
 
-/// "smcpc-<16 hex digits of the SHA-256 of the id>": the subject's CN, also
-/// the name of the process's permissions grant.
-std::string common_name_of(const std::string& process_id);
+/// "smcpc-<16 hex digits of HMAC-SHA256(subject_key, id)>": the subject's
+/// CN, also the name of the process's permissions grant.
+std::string common_name_of(const std::string& process_id, const std::string& subject_key);
 
 }  // namespace smcpc::security::detail

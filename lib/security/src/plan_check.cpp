@@ -62,6 +62,24 @@ void check_plan(const Plan& plan) {
     check_grants(m, m.publish, "publishes");
     check_grants(m, m.subscribe, "subscribes to");
   }
+  if (plan.subject_key.size() < 16) {
+    fault("the subject key has " + std::to_string(plan.subject_key.size()) +
+          " characters, fewer than 16");
+  }
+  // A secret shares the directory with the slots and the CA's files: it
+  // must overwrite none of them, and stay in the directory.
+  std::set<std::string> names{"ca.pem", "ca.key", "governance.xml", "governance.p7s",
+                              "identities.json"};
+  for (const SecretFile& secret : plan.secrets) {
+    const std::string& n = secret.name;
+    if (n.empty() || n.front() == '.' || n.find('/') != std::string::npos ||
+        n.find('\0') != std::string::npos) {
+      fault("secret file name \"" + n + "\" is not a plain visible file name");
+    }
+    if (slots.contains(n) || !names.insert(n).second) {
+      fault("secret file name \"" + n + "\" names another file of the directory");
+    }
+  }
 }
 
 }  // namespace smcpc::security::detail

@@ -64,16 +64,20 @@ void write_security_dir(const Plan& plan, const fs::path& dir) {
     fs::create_directories(slot, error);
     if (error) throw std::runtime_error("creating " + slot.string() + ": " + error.message());
 
-    const detail::Credential id = detail::make_identity(ca, detail::common_name_of(m.id), validity);
+    const detail::Credential id =
+        detail::make_identity(ca, detail::common_name_of(m.id, plan.subject_key), validity);
     write_file(files.private_key, detail::private_key_pem(id.key.get()), FileMode::kSecret);
     write_file(files.identity_certificate, detail::certificate_pem(id.cert.get()),
                FileMode::kPublic);
-    const std::string permissions = detail::permissions_xml(m, plan.domain_id, validity);
+    const std::string permissions = detail::permissions_xml(m, plan, validity);
     write_file(slot / "permissions.xml", permissions, FileMode::kPublic);
     write_file(files.permissions, detail::smime_sign(ca, permissions), FileMode::kPublic);
   }
 
   write_file(root / "identities.json", detail::identities_json(plan), FileMode::kPublic);
+  for (const SecretFile& secret : plan.secrets) {
+    write_file(root / secret.name, secret.content, FileMode::kSecret);
+  }
   write_file(root / "ca.key", detail::private_key_pem(ca.key.get()), FileMode::kSecret);
   write_file(ca_pem, detail::certificate_pem(ca.cert.get()), FileMode::kPublic);
   lock.sync();

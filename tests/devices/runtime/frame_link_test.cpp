@@ -3,9 +3,13 @@
 // lossy "wire" (FrameLink::set_loss) dropping frames and acks on purpose.
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <chrono>
+#include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -188,6 +192,43 @@ TEST(FrameLink, ASenderOnANewAddressRestartsTheSequences) {
   ASSERT_TRUE(p.a.send(valve(0, 7), p.b.local_endpoint()));
   p.settle("the first sender again");
   EXPECT_EQ(p.applied.size(), 8u);
+}
+
+// Frames that alternate between two source addresses (a peer hopping
+// ports, or someone replaying them from elsewhere) are each a sender change:
+// all counted, but logged at most once a second, the first at once.
+TEST(FrameLink, SenderChangesAreCountedAndLoggedAtMostOnceASecond) {
+  auto sink = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(1000);
+  sink->set_pattern("%v");
+  spdlog::register_logger(std::make_shared<spdlog::logger>("test.hops", sink));
+  std::vector<ValveFrame> applied;
+  FrameLink b(UdpSocket::bind("127.0.0.1", 0), {"test.hops", {0}, {FrameType::valve}, false},
+              [&](const Frame& f, const Ipv4Endpoint&) {
+                applied.push_back(std::get<ValveFrame>(f));
+              });
+  FrameLink one(UdpSocket::bind("127.0.0.1", 0), {"test.one", {0}, {}, false}, nullptr);
+  FrameLink two(UdpSocket::bind("127.0.0.1", 0), {"test.two", {0}, {}, false}, nullptr);
+  constexpr int kFrames = 40;
+  const auto start = Clock::now();
+  for (int k = 0; k < kFrames; ++k) {
+    ASSERT_TRUE((k % 2 == 0 ? one : two).send(valve(0, k), b.local_endpoint()));
+    const auto deadline = Clock::now() + 2s;
+    for (int i = 0; i < 2000 && Clock::now() < deadline && applied.size() <= std::size_t(k);
+         ++i) {
+      b.pump(500us);
+    }
+  }
+  const auto elapsed = Clock::now() - start;
+  spdlog::drop("test.hops");
+  ASSERT_EQ(applied.size(), std::size_t(kFrames)) << "each hop restarts the sequences";
+  EXPECT_EQ(b.sender_changes(), std::uint64_t(kFrames - 1));
+  std::size_t lines = 0;
+  for (const std::string& l : sink->last_formatted()) {
+    if (l.find("frames now come from") != std::string::npos) ++lines;
+  }
+  EXPECT_GE(lines, 1u) << "the first change is logged at once";
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(elapsed).count();
+  EXPECT_LE(lines, std::size_t(seconds) + 1) << "more than one line a second";
 }
 
 TEST(FrameLink, GivesUpAfterMaxResendsWhenThePeerIsGone) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <openssl/err.h>
 #include <openssl/evp.h>
+#include <openssl/hmac.h>
 #include <openssl/pem.h>
 #include <openssl/pkcs7.h>
 #include <openssl/x509.h>
@@ -209,6 +210,7 @@ Criteria criteria_of(const std::string& inner) {
 // ---- the plan under test ---------------------------------------------------
 
 constexpr int kDomain = 77;
+constexpr const char* kSubjectKey = "a subject key, 16+ characters";
 
 Plan test_plan() {
   Plan plan;
@@ -220,6 +222,8 @@ Plan test_plan() {
       // XML and JSON specials in names: they must come back as they went in.
       {"odd \"id\"\\x", {{"t<&>\"'", {"p&q"}}}, {}},
   };
+  plan.subject_key = kSubjectKey;
+  plan.secrets = {{"names.key", "0123\n"}, {"devices.keys", "A 99\n"}};
   return plan;
 }
 
@@ -245,23 +249,29 @@ TEST(SecurityNames, SlotReplacesSlashes) {
   EXPECT_EQ(slot_of("plant"), "plant");
 }
 
-TEST(SecurityNames, SubjectIsTheHashedIdAndStable) {
-  const std::string s = subject_of("cloud-node/A");
+TEST(SecurityNames, SubjectIsTheKeyedDigestOfTheIdAndStable) {
+  const std::string s = subject_of("cloud-node/A", kSubjectKey);
   // "CN=smcpc-" + 16 lowercase hex digits + ",O=smcpc"
   ASSERT_EQ(s.size(), 9u + 16u + 8u) << s;
   EXPECT_EQ(s.substr(0, 9), "CN=smcpc-");
   EXPECT_EQ(s.substr(25), ",O=smcpc");
   EXPECT_EQ(s.find_first_not_of("0123456789abcdef", 9), 25u) << s;
-  EXPECT_EQ(s, subject_of("cloud-node/A"));
-  EXPECT_NE(s, subject_of("cloud-node/B"));
-  EXPECT_NE(s, subject_of("cloud-node.A"));
+  EXPECT_EQ(s, subject_of("cloud-node/A", kSubjectKey));
+  EXPECT_NE(s, subject_of("cloud-node/B", kSubjectKey));
+  EXPECT_NE(s, subject_of("cloud-node.A", kSubjectKey));
+  // Another key, another name: without the key, the ids a topology would
+  // use cannot be tried against a certificate seen in a handshake.
+  EXPECT_NE(s, subject_of("cloud-node/A", std::string(kSubjectKey) + "x"));
   EXPECT_EQ(s.find("cloud"), std::string::npos);  // opaque: the id is not in it
 
-  // The first 8 bytes of SHA-256("cloud-node/A"), computed here on our own.
+  // The first 8 bytes of HMAC-SHA256(key, "cloud-node/A"), computed here.
   const std::string id = "cloud-node/A";
+  const std::string key = kSubjectKey;
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int n = 0;
-  ASSERT_EQ(EVP_Digest(id.data(), id.size(), md, &n, EVP_sha256(), nullptr), 1);
+  ASSERT_NE(HMAC(EVP_sha256(), key.data(), static_cast<int>(key.size()),
+                 reinterpret_cast<const unsigned char*>(id.data()), id.size(), md, &n),
+            nullptr);
   char hex[17];
   for (int i = 0; i < 8; ++i) std::snprintf(hex + 2 * i, 3, "%02x", md[i]);
   EXPECT_EQ(s, std::string("CN=smcpc-") + hex + ",O=smcpc");
@@ -316,8 +326,9 @@ TEST_F(SecurityDir, EveryIdentityVerifiesAgainstTheCaAndNoOther) {
     // Subject: the RFC 2253 text is subject_of(id), which is O then CN in
     // the certificate itself.
     const X509_NAME* subject = X509_get_subject_name(cert.get());
-    EXPECT_EQ(rfc2253(subject), subject_of(m.id));
-    const std::string cn = subject_of(m.id).substr(3, subject_of(m.id).find(',') - 3);
+    const std::string expected = subject_of(m.id, plan.subject_key);
+    EXPECT_EQ(rfc2253(subject), expected);
+    const std::string cn = expected.substr(3, expected.find(',') - 3);
     EXPECT_EQ(rdns(subject), (std::vector<std::string>{"O=smcpc", "CN=" + cn}));
     EXPECT_EQ(X509_NAME_cmp(X509_get_issuer_name(cert.get()), X509_get_subject_name(ca.get())), 0);
     EXPECT_EQ(X509_check_ca(cert.get()), 0);
@@ -531,7 +542,7 @@ TEST_F(SecurityDir, IdentitiesJsonListsEveryMember) {
     ASSERT_NE(p->member("slot"), nullptr);
     ASSERT_NE(p->member("subject"), nullptr);
     EXPECT_EQ(p->member("slot")->text, slot_of(m.id));
-    EXPECT_EQ(p->member("subject")->text, subject_of(m.id));
+    EXPECT_EQ(p->member("subject")->text, subject_of(m.id, plan.subject_key));
     EXPECT_TRUE(fs::is_directory(dir_ / slot_of(m.id)));
   }
 }
@@ -590,6 +601,33 @@ TEST_F(SecurityDir, BadPlansAreRefusedBeforeAnythingIsWritten) {
   p = test_plan();
   p.members[1].subscribe.push_back({"", {}});
   refused(p, "an empty topic");
+  p = test_plan();
+  p.subject_key = "0123456789abcde";
+  refused(p, "a subject key of 15 characters");
+  for (const char* name :
+       {"", ".hidden", "../up", "a/b", "ca.key", "governance.p7s", "plant", "names.key"}) {
+    p = test_plan();
+    p.secrets.push_back({name, "x"});
+    refused(p, std::string("a secret named \"") + name + "\"");
+  }
+}
+
+TEST_F(SecurityDir, SecretsAreWrittenOwnerOnlyBeforeCaPem) {
+  Plan plan = test_plan();
+  write_security_dir(plan, dir_);
+  for (const SecretFile& secret : plan.secrets) {
+    SCOPED_TRACE(secret.name);
+    EXPECT_EQ(read_file(dir_ / secret.name), secret.content);
+    struct stat st {};
+    ASSERT_EQ(::stat((dir_ / secret.name).c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
+  }
+  // A directory a crash left before ca.pem holds its secrets from the
+  // first try, and a second try replaces them with its own.
+  fs::remove(dir_ / "ca.pem");
+  plan.secrets[0].content = "4567\n";
+  write_security_dir(plan, dir_);
+  EXPECT_EQ(read_file(dir_ / "names.key"), "4567\n");
 }
 
 }  // namespace

@@ -20,9 +20,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -106,20 +108,69 @@ class DrainListener final : public dds::DataReaderListener {
 };
 
 // Counts the remote participants DDS Security turned away (logged once
-// each: a wrong CA, forged permissions, an expired certificate).
+// each: a wrong CA, forged permissions, an expired certificate), and keeps
+// the handshakes still open: Fast DDS 2.9 now and then never completes the
+// one of a pair of its participants, without a word (docs/security.md).
 class AuthenticationListener final : public dds::DomainParticipantListener {
  public:
+  using Clock = std::chrono::steady_clock;
   std::atomic<std::uint64_t> rejected{0};
+
+  void on_participant_discovery(dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    switch (info.status) {
+      case Status::DISCOVERED_PARTICIPANT:
+        // Authentication may have come first: keep what it said.
+        handshakes_.try_emplace(info.info.m_guid, Handshake{Clock::now()});
+        break;
+      case Status::REMOVED_PARTICIPANT:
+      case Status::DROPPED_PARTICIPANT:
+        handshakes_.erase(info.info.m_guid);
+        break;
+      default:
+        break;
+    }
+  }
+
   void onParticipantAuthentication(
       dds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
-    if (info.status !=
-        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
-      return;
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      auto& h = handshakes_.try_emplace(info.guid, Handshake{Clock::now()}).first->second;
+      h.closed = true;
     }
+    if (info.status != Info::UNAUTHORIZED_PARTICIPANT) return;
     const auto n = ++rejected;
     spdlog::warn("[transport.fastdds] DDS Security refused a participant ({} in all)", n);
   }
+
+  int open_for(std::chrono::nanoseconds age) const {
+    const auto before = Clock::now() - age;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    int n = 0;
+    for (const auto& [guid, h] : handshakes_) {
+      if (!h.closed && h.discovered <= before) ++n;
+    }
+    return n;
+  }
+
+  // A new participant has handshakes of its own.
+  void forget() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    handshakes_.clear();
+  }
+
+ private:
+  struct Handshake {
+    Clock::time_point discovered;
+    bool closed = false;  // authorized or refused
+  };
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, Handshake> handshakes_;
 };
 
 // One topic with its writers (one per partition written, DdsBus::
@@ -141,18 +192,7 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
       throw std::invalid_argument("fastdds: domain_id " + std::to_string(options.domain_id) +
                                   " is outside 0..232");
     }
-    participant_ = fastdds::create_participant(options, &authentication_);
-    try {
-      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-      if (publisher_ == nullptr || subscriber_ == nullptr) fail("publisher/subscriber");
-      bus::for_each_sample([this]<typename T>(std::type_identity<T>) { open(endpoint<T>()); });
-      waitset_.attach_condition(wake_);
-    } catch (...) {
-      shutdown();
-      throw;
-    }
-    delivery_ = std::thread([this] { deliver_loop(); });
+    begin({});
   }
 
   ~FastDdsBus() override { shutdown(); }
@@ -183,6 +223,24 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
   std::optional<std::uint64_t> rejected_participants() const override {
     if (!options().security) return std::nullopt;
     return authentication_.rejected.load();
+  }
+
+  int stalled_handshakes(std::chrono::nanoseconds age) const override {
+    // Without security no handshake ever closes: nothing to tell.
+    return options().security ? authentication_.open_for(age) : 0;
+  }
+
+  bool renew_participant() override {
+    if (!options().security) return false;
+    std::array<bool, bus::kTopicCount> readers{};
+    for (const Topic t : bus::kTopics) readers[bus::index(t)] = reader_of(t) != nullptr;
+    shutdown();
+    endpoints_ = bus::PerSampleTuple<Endpoint>{};
+    pending_.clear();
+    authentication_.forget();
+    running_.store(true);
+    begin(readers);
+    return true;
   }
 
   bool flush(std::chrono::milliseconds timeout) override {
@@ -217,6 +275,26 @@ class FastDdsBus final : public ImplementWrites<FastDdsBus> {
  private:
   [[noreturn]] static void fail(const std::string& what) {
     throw std::runtime_error("fastdds: cannot create the " + what);
+  }
+
+  // The participant and every writer, the readers of `readers`, and the
+  // delivery thread: at construction, and again in renew_participant().
+  void begin(const std::array<bool, bus::kTopicCount>& readers) {
+    participant_ = fastdds::create_participant(options(), &authentication_);
+    try {
+      publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+      subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+      if (publisher_ == nullptr || subscriber_ == nullptr) fail("publisher/subscriber");
+      bus::for_each_sample([this]<typename T>(std::type_identity<T>) { open(endpoint<T>()); });
+      for (const Topic t : bus::kTopics) {
+        if (readers[bus::index(t)]) open_reader(t);
+      }
+      waitset_.attach_condition(wake_);
+    } catch (...) {
+      shutdown();
+      throw;
+    }
+    delivery_ = std::thread([this] { deliver_loop(); });
   }
   // Under DDS Security the likeliest reason an endpoint is refused.
   std::string permission_hint() const {

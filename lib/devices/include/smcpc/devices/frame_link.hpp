@@ -111,6 +111,11 @@ class FrameLink {
   }
   std::uint64_t injected_losses() const noexcept { return injected_losses_; }
   std::uint64_t acks_sent() const noexcept { return acks_sent_; }
+  /// How often an agent's frames of one type came from another address than
+  /// the last ones. Logged at most once a second (the first at once), with
+  /// the count since the last line: a peer alternating its source address
+  /// must not flood the log.
+  std::uint64_t sender_changes() const noexcept { return sender_changes_; }
 
   const Ipv4Endpoint& local_endpoint() const noexcept { return socket_.local_endpoint(); }
   const UdpSocket& socket() const noexcept { return socket_; }
@@ -134,6 +139,9 @@ class FrameLink {
   // Who last sent an accepted frame, per served agent and type (index type - 1).
   std::vector<std::array<std::optional<Ipv4Endpoint>, kFrameTypes>> senders_;
   void follow_sender(std::span<const std::uint8_t> datagram, const Ipv4Endpoint& from);
+  std::uint64_t sender_changes_ = 0;
+  std::uint64_t sender_changes_logged_ = 0;  // sender_changes_ at the last line
+  std::optional<Clock::time_point> sender_change_line_;
   std::uint64_t injected_losses_ = 0;
   std::uint64_t acks_sent_ = 0;
   // The frame types this link has sent (index: FrameType value): an ack of

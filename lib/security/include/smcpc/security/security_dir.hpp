@@ -29,11 +29,23 @@ struct Member {
   std::vector<TopicGrant> subscribe;
 };
 
+/// A secret file of the directory, written with mode 0600 before ca.pem
+/// (so a directory holding ca.pem holds it too).
+struct SecretFile {
+  std::string name;  ///< a plain file name in the directory, no '/'
+  std::string content;
+};
+
 struct Plan {
   int domain_id = 0;  ///< the one DDS domain the governance and permissions allow
   std::vector<Member> members;
   /// Years the CA, the identities and the permissions are valid, from now.
   int valid_years = 10;
+  /// The key of the subjects' names (subject_of): at least 16 characters.
+  /// Keyed, so that whoever sees a certificate in the handshake cannot try
+  /// the ids a topology would use and tell which process it belongs to.
+  std::string subject_key{};
+  std::vector<SecretFile> secrets{};
 };
 
 /// The files of one process, all absolute.
@@ -49,10 +61,11 @@ struct IdentityFiles {
 /// A process id as a directory name: '/' becomes '.'.
 std::string slot_of(const std::string& process_id);
 
-/// The certificate subject of a process: "CN=smcpc-<16 hex digits of the
-/// SHA-256 of its id>,O=smcpc". Opaque on purpose: Fast DDS announces the
-/// subject in clear in discovery, and the id names clouds and agents.
-std::string subject_of(const std::string& process_id);
+/// The certificate subject of a process: "CN=smcpc-<16 hex digits of
+/// HMAC-SHA256(subject_key, id)>,O=smcpc". Opaque on purpose: the
+/// certificate crosses in clear in the handshake, and the id names clouds
+/// and agents.
+std::string subject_of(const std::string& process_id, const std::string& subject_key);
 
 /// The files of `process_id` under `dir` (made absolute); they need not exist.
 IdentityFiles identity_files(const std::filesystem::path& dir, const std::string& process_id);
@@ -64,18 +77,19 @@ IdentityFiles identity_files(const std::filesystem::path& dir, const std::string
 ///   <slot>/permissions.xml, .p7s     its grant, signed by the CA
 ///   identities.json                  {"domain_id": D, "processes":
 ///                                      {"<id>": {"slot": ..., "subject": ...}}}
+///   each of plan.secrets (0600)
 /// The governance: no unauthenticated participant, join access control on,
 /// discovery, liveliness and RTPS protection ENCRYPT, and for every topic
 /// read and write access control on with metadata and data ENCRYPT.
 /// A permissions grant allows exactly its member's publish and subscribe
 /// grants on `domain_id` (one allow_rule per topic) and denies the rest.
 /// The plan is checked before anything is written ("security plan: ..."):
-/// domain id 0..232, valid_years 1..100, distinct non-empty ids with distinct
-/// slots, every member granted at least one topic, no topic twice in one
-/// direction. ca.pem is written last, so a directory a crashed run left
-/// without it may be written again; a second writer of the same directory
-/// at the same time is refused (flock).
-/// Throws std::runtime_error naming the file or the OpenSSL step that failed.
+/// domain id 0..232, valid_years 1..100, a subject key of 16 characters or
+/// more, distinct non-empty ids with distinct slots, every member granted at
+/// least one topic, no topic twice in one direction, secrets with plain
+/// names that are none of the other files'. ca.pem is written last, so a directory a crashed run
+/// left without it may be written again; a second writer of the same directory at the same time is
+/// refused (flock). Throws std::runtime_error naming the file or the OpenSSL step that failed.
 void write_security_dir(const Plan& plan, const std::filesystem::path& dir);
 
 }  // namespace smcpc::security

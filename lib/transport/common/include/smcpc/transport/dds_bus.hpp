@@ -181,6 +181,18 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   /// std::nullopt when the vendor does not report them (Cyclone DDS 0.10
   /// has no API for it) or security is off.
   virtual std::optional<std::uint64_t> rejected_participants() const { return std::nullopt; }
+  /// Under DDS Security: remote participants discovered at least `age` ago
+  /// whose authentication handshake has neither succeeded nor failed. Fast
+  /// DDS 2.9 leaves a pair that way for good now and then (docs/security.md,
+  /// Fast DDS); other vendors and plain runs: always 0.
+  virtual int stalled_handshakes(std::chrono::nanoseconds /*age*/) const { return 0; }
+  /// Replaces this bus's participant with a new one (a new GUID, so that
+  /// every peer starts a new handshake with it), with the same writers and
+  /// readers; the handlers stay. The new writers start with empty histories
+  /// and samples not yet delivered are lost, so a process calls it only
+  /// before its first step. Returns false (and does
+  /// nothing) where the vendor needs no such thing.
+  virtual bool renew_participant() { return false; }
   /// Polls until matched_readers(topic) >= n or the timeout; true if reached.
   [[nodiscard]] bool wait_for_readers(Topic topic, int n, std::chrono::milliseconds timeout) const;
   [[nodiscard]] bool wait_for_writers(Topic topic, int n, std::chrono::milliseconds timeout) const;
