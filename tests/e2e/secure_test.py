@@ -133,15 +133,20 @@ def slot(directory, process):
     return os.path.join(directory, process.replace("/", "."))
 
 
-def forged_permissions(real, other, work, subject_of):
+def subjects_of(directory):
+    with open(os.path.join(directory, "identities.json")) as f:
+        return {k: v["subject"] for k, v in json.load(f)["processes"].items()}
+
+
+def forged_permissions(real, other, work, subject_of, identity_dir):
     """cloud-node/cloud-a's real grant (commands into cloud-a's partition,
-    under the run's names), for the certificate subject of `subject_of`,
-    signed by the other CA."""
+    under the run's names), for the certificate subject of `subject_of` in
+    `identity_dir` (each directory keys its subjects), signed by the other
+    CA."""
     with open(os.path.join(slot(real, "cloud-node/cloud-a"), "permissions.xml")) as f:
         xml = f.read()
-    with open(os.path.join(real, "identities.json")) as f:
-        subjects = {k: v["subject"] for k, v in json.load(f)["processes"].items()}
-    xml = xml.replace(subjects["cloud-node/cloud-a"], subjects[subject_of])
+    xml = xml.replace(subjects_of(real)["cloud-node/cloud-a"],
+                      subjects_of(identity_dir)[subject_of])
     name = "forged-" + subject_of.replace("/", ".")
     src = os.path.join(work, name + ".xml")
     with open(src, "w") as f:
@@ -254,6 +259,24 @@ def secure(vendor):
     control(vendor)
     real = security_init(os.path.join(WORK, "security"))
     other = security_init(os.path.join(WORK, "other-ca"))
+    # Cyclone DDS logs (and so counts) a refused certificate only where it
+    # answers the handshake, i.e. in a process whose GUID is the larger
+    # (subject_digest); another CA is drawn until some process is larger
+    # than the other CA's cloud-a, whose identity an intruder uses.
+    members = [p for p in subjects_of(real) if p != "launcher"]
+
+    def digest_of(directory, process):
+        return subject_digest(os.path.join(slot(directory, process), "identity.pem"))
+
+    for _ in range(20):
+        intruder_digest = digest_of(other, "cloud-node/cloud-a")
+        answering = [p for p in members if digest_of(real, p) > intruder_digest]
+        if answering:
+            break
+        shutil.rmtree(other)
+        other = security_init(os.path.join(WORK, "other-ca"))
+    if not answering:
+        fail("20 CAs drawn, and no process of the run answers the other CA's handshake")
     key = os.path.join(real, "names.key")
     for f in ("ca.key", "names.key", os.path.join("sensor-gateway", "identity.key")):
         mode = os.stat(os.path.join(real, f)).st_mode & 0o777
@@ -273,9 +296,9 @@ def secure(vendor):
         # run's names signed by that CA: consistent in itself.
         "another CA": intruder_args(vendor, 30, key, files_of(
             other, slot(other, "cloud-node/cloud-a"), other,
-            forged_permissions(real, other, WORK, "cloud-node/cloud-a"))),
+            forged_permissions(real, other, WORK, "cloud-node/cloud-a", other))),
         "stolen identity, forged permissions": intruder_args(vendor, 30, key, files_of(
-            real, stolen, other, forged_permissions(real, other, WORK, "sensor-gateway"))),
+            real, stolen, other, forged_permissions(real, other, WORK, "sensor-gateway", real))),
     }
     # The intruders join once the run has started: each keeps failing its
     # handshake with every process, about once a second, and that slows a
@@ -317,18 +340,22 @@ def secure(vendor):
             fail(f"intruder ({name}) did not run: exit {code} {result}")
         if result["max_matched_readers"] != 0:
             fail(f"intruder ({name}) was matched by {result['max_matched_readers']} readers")
-    # What the run's processes saw of it: secure, and (Fast DDS; Cyclone DDS
-    # 0.10 has no API for it, so null) the participants refused.
+    # What the run's processes saw of it: secure, and the participants
+    # refused (Fast DDS tells its listener; Cyclone DDS logs each failure).
     with open(os.path.join(out, "stats", "actuator-gateway_abs1.json")) as f:
         dds = json.load(f)["dds"]
     print("abs1's gateway:", dds)
     if dds["secure"] is not True:
         fail(f"abs1's gateway does not say it ran secure: {dds}")
-    rejected = dds["rejected_participants"]
-    if vendor == "fastdds" and (rejected is None or rejected < 1):
-        fail(f"Fast DDS counted no refused participant: {dds}")
-    if vendor == "cyclonedds" and rejected is not None:
-        fail(f"Cyclone DDS cannot count refused participants, yet reported {rejected}")
+    # Fast DDS counts refusals either way round; Cyclone DDS in the
+    # processes that answer the other CA's handshake.
+    counted = {}
+    for p in (members if vendor == "fastdds" else answering):
+        with open(os.path.join(out, "stats", p.replace("/", "_") + ".json")) as f:
+            counted[p] = json.load(f)["dds"]["rejected_participants"]
+    print("refused participants counted:", counted)
+    if any(c is None for c in counted.values()) or sum(counted.values()) < 1:
+        fail(f"{vendor} counted no refused participant: {counted}")
     # The forged device frames: dropped as bad_mac by the plant, none applied.
     with open(os.path.join(out, "stats", "plant.json")) as f:
         plant = json.load(f)

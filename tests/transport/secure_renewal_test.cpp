@@ -140,11 +140,14 @@ class SecureRenewal : public testing::Test {
 
 TEST_F(SecureRenewal, ARenewedParticipantIsMatchedAgainWithItsHandlers) {
   make_security(kRenewDomain, {"a", "b", "c"});
+  // Before the buses, whose delivery threads call into them until deleted.
+  Inbox at_a, at_b;
+  std::mutex mutex;
+  std::vector<bus::Step> steps;
   auto a = bus_of("fastdds", options(kRenewDomain, "a", true));
   auto b = bus_of("fastdds", options(kRenewDomain, "b", true));
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);
-  Inbox at_a, at_b;
   a->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { at_a.push(s); }));
   b->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { at_b.push(s); }));
   ASSERT_TRUE(deliver(*a, at_b, "a before")) << "the secure pair never matched";
@@ -172,8 +175,6 @@ TEST_F(SecureRenewal, ARenewedParticipantIsMatchedAgainWithItsHandlers) {
   pose.step = 1;
   a->publish(pose);  // into the writer about to go
   ASSERT_TRUE(a->renew_participant());
-  std::mutex mutex;
-  std::vector<bus::Step> steps;
   auto c = bus_of("fastdds", options(kRenewDomain, "c", true));
   ASSERT_NE(c, nullptr);
   c->subscribe(bus::Handler<bus::PoseSample>([&](const bus::PoseSample& p) {
@@ -220,16 +221,20 @@ TEST_F(SecureRenewal, AHandshakeThatNeverEndsIsCountedAsStalled) {
   EXPECT_EQ(fast->stalled_handshakes(2s), 1);
   EXPECT_EQ(fast->stalled_handshakes(kTimeout * 10), 0) << "the age is not looked at";
   EXPECT_EQ(cyclone->stalled_handshakes(0ns), 0) << "Cyclone DDS has no such count";
+  // Cyclone DDS cannot read the request, and counts the failure (its log).
+  const auto refused = cyclone->rejected_participants();
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_GE(*refused, 1u);
   EXPECT_FALSE(cyclone->renew_participant()) << "Cyclone DDS needs no renewal";
 }
 
 TEST_F(SecureRenewal, PlainBusesHaveNoHandshakesToRenew) {
+  Inbox at_b;  // before the buses, whose delivery threads call into it
   auto a = bus_of("fastdds", options(kPlainDomain, "a", false));
   auto b = bus_of("fastdds", options(kPlainDomain, "b", false));
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);
   ASSERT_TRUE(a->wait_for_writers(Topic::status, 0, 1s));
-  Inbox at_b;
   b->subscribe(bus::Handler<bus::StatusSample>([&](const auto& s) { at_b.push(s); }));
   ASSERT_TRUE(deliver(*a, at_b, "plain"));
   // Discovered, never authenticated (there is nothing to authenticate).

@@ -224,8 +224,14 @@ std::size_t FrameLink::linger(std::chrono::nanoseconds quiet, std::chrono::nanos
   std::size_t received = 0;
   for (auto now = Clock::now(); now < end && now - last_heard < quiet; now = Clock::now()) {
     const auto left = std::min(end - now, quiet - (now - last_heard));
+    const std::uint64_t dropped = receiver_.total() - receiver_.count(RejectReason::duplicate);
     const std::size_t n = pump(std::chrono::duration_cast<std::chrono::nanoseconds>(left));
-    if (n > 0) last_heard = Clock::now();
+    // Only the peer is heard: a frame taken, or a duplicate (a resend whose
+    // ack was lost, which is what lingering is for). A forged, garbled or
+    // stale datagram must not keep an end from leaving.
+    const std::uint64_t not_heard =
+        receiver_.total() - receiver_.count(RejectReason::duplicate) - dropped;
+    if (n > not_heard) last_heard = Clock::now();
     received += n;
   }
   return received;

@@ -17,6 +17,7 @@ target_link_libraries(smcpc_cyclonedds_types PUBLIC CycloneDDS::ddsc)
 add_library(smcpc_transport_cyclonedds STATIC
   src/conversions.cpp
   src/cyclonedds_bus.cpp
+  src/handshake_failures.cpp
   src/participant.cpp
   src/qos.cpp
   src/readers.cpp)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -94,6 +95,33 @@ struct KeyedPair {
     }
   }
 };
+
+// A flood of frames without a valid MAC is dropped, and is not the peer:
+// linger() ends after `quiet`, not at its bound (a forger could otherwise
+// hold an end past its run).
+TEST(FrameMac, ForgedFramesDoNotKeepALinkLingering) {
+  KeyedPair p;
+  auto forger = UdpSocket::bind("127.0.0.1", 0);
+  std::atomic<bool> stop{false};
+  std::atomic<int> sent{0};
+  std::thread flood([&] {
+    const auto plain = encode(valve(0, 1));
+    Bytes frame(plain.begin(), plain.end());
+    frame.resize(frame.size() + kMacSize, 0x5a);  // a trailer, not the MAC
+    for (int i = 0; i < 2000 && !stop.load(); ++i) {
+      if (forger.send_to(p.b.local_endpoint(), frame)) ++sent;
+      std::this_thread::sleep_for(2ms);
+    }
+  });
+  while (sent.load() < 5) std::this_thread::sleep_for(1ms);
+  const auto start = Clock::now();
+  p.b.linger(100ms, 3s);
+  const auto took = Clock::now() - start;
+  stop.store(true);
+  flood.join();
+  EXPECT_GE(p.b.receiver().count(RejectReason::bad_mac), 1u) << "the flood never arrived";
+  EXPECT_LT(took, 2s) << "forged frames kept the link lingering";
+}
 
 TEST(FrameMac, KeyedLinksDeliverAndAcknowledgeWithATrailer) {
   KeyedPair p;

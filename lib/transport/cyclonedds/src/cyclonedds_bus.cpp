@@ -11,6 +11,7 @@
 
 #include "callbacks.hpp"
 #include "conversions.hpp"
+#include "handshake_failures.hpp"
 #include "log.hpp"
 #include "participant.hpp"
 #include "qos.hpp"
@@ -25,7 +26,14 @@ static_assert(std::is_same_v<dds_entity_t, std::int32_t>,
 using cyclonedds::index;
 
 std::unique_ptr<DdsBus> make_cyclonedds_bus(const DdsOptions& options) {
+  // Before the participant: its handshakes log their failures.
+  if (options.security) cyclonedds::count_handshake_failures();
   return std::make_unique<CycloneDdsBus>(options);
+}
+
+std::optional<std::uint64_t> CycloneDdsBus::rejected_participants() const {
+  if (!options().security) return std::nullopt;
+  return cyclonedds::handshake_failures(options().domain_id);
 }
 
 CycloneDdsBus::CycloneDdsBus(const DdsOptions& options)

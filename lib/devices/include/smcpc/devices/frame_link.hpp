@@ -95,7 +95,9 @@ class FrameLink {
   /// pumping, so a peer whose ack was lost gets one for its resend, until no
   /// datagram came for `quiet` or `bound` passed. Without it, the peer of an
   /// end that left at once resends its last frame into nothing and waits for
-  /// an ack that never comes. Returns the datagrams received meanwhile.
+  /// an ack that never comes. Datagrams it drops (other than duplicates)
+  /// do not count as heard: a flood of forged frames cannot hold it until
+  /// `bound`. Returns the datagrams received meanwhile.
   std::size_t linger(std::chrono::nanoseconds quiet, std::chrono::nanoseconds bound);
 
   /// Whether its frames carry HMACs (FrameLinkOptions::keys).

@@ -177,9 +177,10 @@ class DdsBus : public bus::Implements<DdsBus>, protected bus::ForEachSample<deta
   /// its participant.
   [[nodiscard]] virtual bool flush(std::chrono::milliseconds timeout) = 0;
   /// Under DDS Security: remote participants that failed authentication or
-  /// access control (a wrong CA, forged permissions) since this bus began;
-  /// std::nullopt when the vendor does not report them (Cyclone DDS 0.10
-  /// has no API for it) or security is off.
+  /// access control (a wrong CA, forged permissions) since this bus began,
+  /// each retry counted (Fast DDS: its listener; Cyclone DDS 0.10, which has
+  /// no API for it: the failures its handshakes log, per process and
+  /// domain); std::nullopt when security is off.
   virtual std::optional<std::uint64_t> rejected_participants() const { return std::nullopt; }
   /// Under DDS Security: remote participants discovered at least `age` ago
   /// whose authentication handshake has neither succeeded nor failed. Fast

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -47,6 +48,9 @@ class CycloneDdsBus final : public ImplementWrites<CycloneDdsBus> {
   /// Writers matched by this bus's reader of `topic`, this bus's own writer
   /// included (0 if nothing subscribed to `topic`).
   int matched_writers(Topic topic) const override;
+  /// Under DDS Security: the handshakes that failed in this process on this
+  /// bus's domain (Cyclone DDS logs them; no API tells), each retry counted.
+  std::optional<std::uint64_t> rejected_participants() const override;
   bool flush(std::chrono::milliseconds timeout) override;
 
   /// dds_write calls that failed. They are counted and logged at most once a
