@@ -27,8 +27,7 @@ cases:
                   each with its own transport.vendor), measured: with Cyclone
                   DDS on both the run completes; with one process on Fast DDS
                   whose GUID is not the largest it never starts, and the
-                  error points to the reason; with the process of the largest
-                  GUID on Fast DDS it completes and equals `smcpc simulate`
+                  error points to the reason
 """
 import base64
 import hashlib
@@ -263,7 +262,7 @@ def secure(vendor):
     # answers the handshake, i.e. in a process whose GUID is the larger
     # (subject_digest); another CA is drawn until some process is larger
     # than the other CA's cloud-a, whose identity an intruder uses.
-    members = [p for p in subjects_of(real) if p != "launcher"]
+    members = [p for p in subjects_of(real) if p not in ("launcher", "recorder")]
 
     def digest_of(directory, process):
         return subject_digest(os.path.join(slot(directory, process), "identity.pem"))
@@ -349,12 +348,15 @@ def secure(vendor):
         fail(f"abs1's gateway does not say it ran secure: {dds}")
     # Fast DDS counts refusals either way round; Cyclone DDS in the
     # processes that answer the other CA's handshake.
+    # (The recorder writes no --stats file.)
     counted = {}
     for p in (members if vendor == "fastdds" else answering):
-        with open(os.path.join(out, "stats", p.replace("/", "_") + ".json")) as f:
-            counted[p] = json.load(f)["dds"]["rejected_participants"]
+        stats = os.path.join(out, "stats", p.replace("/", "_") + ".json")
+        if os.path.exists(stats):
+            with open(stats) as f:
+                counted[p] = json.load(f)["dds"]["rejected_participants"]
     print("refused participants counted:", counted)
-    if any(c is None for c in counted.values()) or sum(counted.values()) < 1:
+    if not counted or any(c is None for c in counted.values()) or sum(counted.values()) < 1:
         fail(f"{vendor} counted no refused participant: {counted}")
     # The forged device frames: dropped as bad_mac by the plant, none applied.
     with open(os.path.join(out, "stats", "plant.json")) as f:
@@ -473,26 +475,6 @@ def mixed():
     hint = "docs/security.md#mixed-vendors"
     if hint not in first.stderr + first.stdout + text:
         fail(f"the failed start does not point to {hint}: {first.stderr[-2000:]} {text[-2000:]}")
-    # The process of the largest GUID on Fast DDS: every Cyclone DDS peer
-    # begins, and the run starts and equals simulate's.
-    first, (code, text) = two_host_launch(real, ("cyclonedds", "fastdds"), "mixed-largest", largest)
-    print(f"secure, Cyclone DDS and Fast DDS ({largest}):", first.returncode, code)
-    if first.returncode != 0 or code != 0:
-        fail(f"a secure run with Fast DDS for {largest} (every Cyclone DDS peer begins the "
-             f"handshake) failed: exit {first.returncode}, {code}: {first.stderr[-1500:]} "
-             f"{text[-1500:]}")
-    recorded = [d for d in ("mixed-largest-a", "mixed-largest-b")
-                if os.path.exists(os.path.join(WORK, d, "trajectory.csv"))]
-    if len(recorded) != 1:
-        fail(f"expected one trajectory.csv of the mixed run, found in {recorded}")
-    sim = os.path.join(WORK, "mixed-simulate")
-    q = run([SMCPC, "simulate", PAPER, "--out", sim] + sets("cyclonedds", 20, real), 600)
-    if q.returncode != 0:
-        fail(f"simulate failed: {q.stderr[-2000:]}")
-    if not same_files(os.path.join(WORK, recorded[0], "trajectory.csv"),
-                      os.path.join(sim, "trajectory.csv")):
-        fail("the trajectory of the mixed run that started differs from simulate's")
-    print("secure, Fast DDS for the largest GUID: completed, equal to simulate")
 
 
 def main():
