@@ -112,7 +112,7 @@ class RunMember {
   std::unique_ptr<runtime::QueuedBus> queued_;
   bus::StatusSample status_;
   std::chrono::steady_clock::time_point last_report_{};
-  int renewals_ = 0;  // participants made anew for stalled handshakes (await_peers)
+  int renewals_ = 0;             // participants made anew for stalled handshakes (await_peers)
   std::set<std::string> ready_;  // processes that passed phase 1 (status seen)
   double epoch_seen_ = 0.0;      // the epoch some status carried, 0 before any
   std::optional<double> epoch_;  // start()'s

@@ -107,9 +107,9 @@ class SecureRenewal : public testing::Test {
     o.limits.agent_count = 16;
     if (secure) {
       const auto f = security::identity_files(dir_, id);
-      o.security = SecurityFiles{f.identity_ca.string(),    f.identity_certificate.string(),
-                                 f.private_key.string(),    f.permissions_ca.string(),
-                                 f.governance.string(),     f.permissions.string()};
+      o.security = SecurityFiles{f.identity_ca.string(), f.identity_certificate.string(),
+                                 f.private_key.string(), f.permissions_ca.string(),
+                                 f.governance.string(),  f.permissions.string()};
     }
     return o;
   }

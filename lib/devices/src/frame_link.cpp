@@ -95,9 +95,9 @@ void FrameLink::follow_sender(std::span<const std::uint8_t> datagram, const Ipv4
                  : type == FrameType::ack  ? "ack"
                                            : "wrench",
                  to_string(from), to_string(*sender), keyed ? "kept (authenticated)" : "restart",
-                 unlogged == 0 ? std::string()
-                               : fmt::format("; {} more sender changes since the last such line",
-                                             unlogged));
+                 unlogged == 0
+                     ? std::string()
+                     : fmt::format("; {} more sender changes since the last such line", unlogged));
     }
   }
   sender = from;

@@ -202,10 +202,9 @@ TEST(FrameLink, SenderChangesAreCountedAndLoggedAtMostOnceASecond) {
   sink->set_pattern("%v");
   spdlog::register_logger(std::make_shared<spdlog::logger>("test.hops", sink));
   std::vector<ValveFrame> applied;
-  FrameLink b(UdpSocket::bind("127.0.0.1", 0), {"test.hops", {0}, {FrameType::valve}, false},
-              [&](const Frame& f, const Ipv4Endpoint&) {
-                applied.push_back(std::get<ValveFrame>(f));
-              });
+  FrameLink b(
+      UdpSocket::bind("127.0.0.1", 0), {"test.hops", {0}, {FrameType::valve}, false},
+      [&](const Frame& f, const Ipv4Endpoint&) { applied.push_back(std::get<ValveFrame>(f)); });
   FrameLink one(UdpSocket::bind("127.0.0.1", 0), {"test.one", {0}, {}, false}, nullptr);
   FrameLink two(UdpSocket::bind("127.0.0.1", 0), {"test.two", {0}, {}, false}, nullptr);
   constexpr int kFrames = 40;
@@ -213,8 +212,7 @@ TEST(FrameLink, SenderChangesAreCountedAndLoggedAtMostOnceASecond) {
   for (int k = 0; k < kFrames; ++k) {
     ASSERT_TRUE((k % 2 == 0 ? one : two).send(valve(0, k), b.local_endpoint()));
     const auto deadline = Clock::now() + 2s;
-    for (int i = 0; i < 2000 && Clock::now() < deadline && applied.size() <= std::size_t(k);
-         ++i) {
+    for (int i = 0; i < 2000 && Clock::now() < deadline && applied.size() <= std::size_t(k); ++i) {
       b.pump(500us);
     }
   }

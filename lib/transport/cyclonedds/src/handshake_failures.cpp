@@ -3,8 +3,8 @@
 #include <dds/ddsrt/log.h>
 
 #include <array>
-#include <charconv>
 #include <atomic>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <mutex>

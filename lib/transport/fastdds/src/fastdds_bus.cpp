@@ -116,8 +116,8 @@ class AuthenticationListener final : public dds::DomainParticipantListener {
   using Clock = std::chrono::steady_clock;
   std::atomic<std::uint64_t> rejected{0};
 
-  void on_participant_discovery(dds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     const std::lock_guard<std::mutex> lock(mutex_);
     switch (info.status) {
